@@ -99,12 +99,6 @@ set_tests_properties(postprocess.accuracy_cost_quick PROPERTIES LABELS unit SKIP
 # default run (scripts/test.sh). Long form: the same tests with RHEO_STABILITY_LONG=1 (ten times
 # the steps), label `stability_long`, left out of scripts/test.sh: `ctest -L stability_long`.
 rheo_test_executable(stability_tests stability 900 stability/test_stability.cpp)
-# Long forms that do not pass yet (tests/stability/README.md) carry `stability_open` instead,
-# also left out of scripts/test.sh: `ctest -L stability_open`.
-set(rheo_stability_open "Stability.PowerLawHighViscosityContrast")
-gtest_discover_tests(stability_tests TEST_SUFFIX .long TEST_FILTER "-${rheo_stability_open}"
+gtest_discover_tests(stability_tests TEST_SUFFIX .long
                      PROPERTIES LABELS stability_long TIMEOUT 7200 ENVIRONMENT RHEO_STABILITY_LONG=1
-                     DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(stability_tests TEST_SUFFIX .long TEST_FILTER "${rheo_stability_open}"
-                     PROPERTIES LABELS stability_open TIMEOUT 7200 ENVIRONMENT RHEO_STABILITY_LONG=1
                      DISCOVERY_TIMEOUT 60)

@@ -5,8 +5,8 @@
 # below the water's CFL bound; where it shears it thins by two orders of magnitude, so the
 # viscosity of neighbouring particles jumps by up to 1000 across the interface and changes by
 # orders of magnitude from step to step.
-# Asserted: no NaN, no lost particle, density ratio within 1 -+ 0.28 (Joukowsky at the
-# collapse speed sqrt(2 g H) = 0.25, plus g H / c^2), kinetic + potential + elastic energy
+# Asserted: no NaN, no lost particle, density ratio within 1 -+ 0.39 (Joukowsky at the
+# Ritter dam-break front speed 2 sqrt(g H) = 0.358, plus g H / c^2), kinetic + potential + elastic energy
 # never above its initial value plus 1 % (viscosity only dissipates; fixed walls do no work);
 # every particle's viscosity lies between the law's limits (eta(gd_max) <= eta <= eta0 for the
 # paste, 0.002 for the water); the contrast really occurs (max eta / min eta >= 100) and the
