@@ -75,7 +75,10 @@ class Gradients final : public Effect {
   void compute(State& st) const;
 
  private:
+  template <int D>
+  void compute(State& st) const;
   bool velocity_, density_, renormalise_;
+  mutable std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 
 // ---- viscosity law -----------------------------------------------------------------------
@@ -134,7 +137,10 @@ class FluidForces final : public Effect {
   const FluidForceSettings& settings() const { return s_; }
 
  private:
+  template <int D>
+  void force(State& st);
   FluidForceSettings s_;
+  std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 
 // ---- free surface ------------------------------------------------------------------------
@@ -155,7 +161,10 @@ class SurfaceDetection final : public Effect {
   void diagnostics(const State& st, Diagnostics& d) const override;
 
  private:
+  template <int D>
+  void classify(State& st);
   SurfaceSettings s_;
+  std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 
 // ---- shifting ----------------------------------------------------------------------------
@@ -168,7 +177,10 @@ class Shifting final : public Effect {
   void post_drift(State& st) override;
 
  private:
+  template <int D>
+  void shift_velocity(State& st);
   Gradients gradients_{true, true, true};
+  std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 
 // ---- body forces -------------------------------------------------------------------------

@@ -8,6 +8,7 @@
 
 #include "physics/effects.hpp"
 #include "physics/formulas.hpp"
+#include "solver/dim.hpp"
 #include "solver/loops.hpp"
 
 namespace rheo {
@@ -82,6 +83,13 @@ void Gradients::allocate(Particles& p) const {
 }
 
 void Gradients::compute(State& st) const {
+  dispatch_dim(st.dim(), [&](auto d) { compute<decltype(d)::value>(st); });
+}
+
+template <int D>
+void Gradients::compute(State& st) const {
+  using V = VecD<D>;
+  using M = MatD<D>;
   Particles& p = st.p;
   const auto grad = st.gradient();
   const bool walls = !p.chi.empty();
@@ -89,24 +97,28 @@ void Gradients::compute(State& st) const {
   const bool do_rho = density_ && !p.grad_rho.empty() && !p.rho.empty();
   const double h = st.kernel.support();
   const bool renorm = do_rho && renormalise_ && st.rk_order < 1;
+  std::vector<double>& vol = volume_;
+  st.volumes(vol);
   for_each_owned(p, [&](std::size_t i) {
-    Mat gv = Mat::Zero();
-    Vec gr = Vec::Zero();
-    Mat A = Mat::Zero();
+    M gv = M::Zero();
+    V gr = V::Zero();
+    M A = M::Zero();
     if (p.phase[i] == Phase::fluid) {
+      const V xi = head<D>(p.x[i]), vi = head<D>(p.v[i]);
+      const double rho_i = do_rho ? p.rho[i] : 0.0;
       for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
         const std::uint32_t j = st.neighbors[q];
         const bool fluid_j = p.phase[j] == Phase::fluid;
         // Without walls, solid neighbours carry no meaningful fluid state.
         if (!fluid_j && !walls) continue;
-        const Vec xij = p.x[i] - p.x[j];
+        const V xij = xi - head<D>(p.x[j]);
         const double r = xij.norm();
-        const Vec g = grad(i, xij, r);
-        const double Vj = st.volume(j);
+        const V g = grad.template at<D>(i, xij, r);
+        const double Vj = vol[j];
         if (do_v) {
-          const Vec vj = fluid_j ? p.v[j]
-                                 : formula::ghost_velocity(p.v[j], p.v[i], p.chi[j], p.chi[i], h);
-          gv += Vj * (vj - p.v[i]) * g.transpose();
+          const V vj = fluid_j ? head<D>(p.v[j])
+                               : formula::ghost_velocity<V>(head<D>(p.v[j]), vi, p.chi[j], p.chi[i], h);
+          gv += Vj * (vj - vi) * g.transpose();
         }
         // The density gradient (for the Antuono diffusion) is that of particle i's own
         // material: a fluid neighbour of another material is left out, and a wall neighbour's
@@ -115,25 +127,18 @@ void Gradients::compute(State& st) const {
         // the same gradient as before.
         if (do_rho && (!fluid_j || p.material[j] == p.material[i])) {
           const double rho_j = fluid_j || st.rho0(i) == st.rho0(j) ? p.rho[j] : st.rho0(i) * p.rho[j] / st.rho0(j);
-          gr += Vj * (rho_j - p.rho[i]) * g;
+          gr += Vj * (rho_j - rho_i) * g;
           if (renorm) A -= Vj * g * xij.transpose();
         }
       }
       if (renorm) {
-        // Invert A on the active axes; leave the gradient uncorrected where A is singular
-        // (isolated particles).
-        if (st.dim() == 2) {
-          const Eigen::Matrix2d A2 = A.topLeftCorner<2, 2>();
-          const double det = A2.determinant();
-          if (std::abs(det) > 1e-3) gr.head<2>() = A2.inverse() * gr.head<2>();
-        } else {
-          const double det = A.determinant();
-          if (std::abs(det) > 1e-3) gr = A.inverse() * gr;
-        }
+        // Invert A; leave the gradient uncorrected where A is singular (isolated particles).
+        const double det = A.determinant();
+        if (std::abs(det) > 1e-3) gr = A.inverse() * gr;
       }
     }
-    if (do_v) p.grad_v[i] = gv;
-    if (do_rho) p.grad_rho[i] = gr;
+    if (do_v) p.grad_v[i] = widen<D>(gv);
+    if (do_rho) p.grad_rho[i] = widen<D>(gr);
   });
 }
 
@@ -162,6 +167,12 @@ void Viscosity::dt_bounds(const State& st, std::vector<DtBound>& b) const {
 
 // ---- momentum and continuity -------------------------------------------------------------
 void FluidForces::force(State& st) {
+  dispatch_dim(st.dim(), [&](auto d) { force<decltype(d)::value>(st); });
+}
+
+template <int D>
+void FluidForces::force(State& st) {
+  using V = VecD<D>;
   Particles& p = st.p;
   const auto grad = st.gradient();
   const double h = st.kernel.support();
@@ -173,54 +184,59 @@ void FluidForces::force(State& st) {
   const bool continuity = s_.continuity && !p.drho.empty();
   const bool antuono = (s_.antuono || st.rk_order >= 1) && !p.grad_rho.empty();
   const auto& mats = st.materials;
+  std::vector<double>& vol = volume_;
+  st.volumes(vol);
 
   for_each_owned(p, [&](std::size_t i) {
     const bool fluid_i = p.phase[i] == Phase::fluid;
     if (continuity) p.drho[i] = 0.0;
     if (p.motion[i] != Motion::free) return;
     const Material& mi = mats[static_cast<std::size_t>(p.material[i])];
-    const double Vi = st.volume(i);
+    const double Vi = vol[i];
     const double rho_i = p.rho.empty() ? mi.rho0 : p.rho[i];
     const double xi_diff = s_.diffusion >= 0.0 ? s_.diffusion : 0.1 * h * mi.c / 3.0;
-    Vec F = Vec::Zero();
-    double div_v = 0.0, D = 0.0;
+    const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
+    const MatD<D> gv_i = av ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
+    const V grho_i = antuono ? head<D>(p.grad_rho[i]) : V::Zero();
+    V F = V::Zero();
+    double div_v = 0.0, D_rho = 0.0;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
       const bool fluid_j = p.phase[j] == Phase::fluid;
       if (!fluid_i && !fluid_j) continue;  // solid pairs: bonds and contact, not SPH
-      const Vec xij = p.x[i] - p.x[j];
+      const V xij = xi - head<D>(p.x[j]);
+      const V v_j = head<D>(p.v[j]);
       const double r = xij.norm();
-      const Vec g = grad(i, xij, r);
-      const double Vj = st.volume(j);
+      const V g = grad.template at<D>(i, xij, r);
+      const double Vj = vol[j];
       if (pressure) {
         double Psum = p.P[i] + p.P[j];
         if (av && ((fluid_i && fluid_j) || s_.av_walls)) {
           // Reconstructed to the midpoint (fluid pairs, RHEO), or the raw difference (Monaghan).
-          Vec u = p.v[i] - p.v[j];
-          if (s_.av_reconstruct && fluid_i && fluid_j) u -= 0.5 * (p.grad_v[i] + p.grad_v[j]) * xij;
+          V u = v_i - v_j;
+          if (s_.av_reconstruct && fluid_i && fluid_j) u -= 0.5 * (gv_i + corner<D>(p.grad_v[j])) * xij;
           const Material& mj = mats[static_cast<std::size_t>(p.material[j])];
-          Psum += formula::artificial_viscosity_q(u, xij, r, hh, 0.5 * (mi.c + mj.c),
-                                                  s_.av_coefficient) *
+          Psum += formula::artificial_viscosity_q<V>(u, xij, r, hh, 0.5 * (mi.c + mj.c), s_.av_coefficient) *
                   (p.rho[i] + p.rho[j]);
         }
         F -= Vi * Vj * Psum * g;
       }
       if (viscous) {
-        Vec vi = p.v[i], vj = p.v[j];
+        V vi = v_i, vj = v_j;
         double eta;
         if (fluid_i && fluid_j) {
           eta = 0.5 * (p.eta[i] + p.eta[j]);
         } else if (fluid_i) {
           eta = p.eta[i];
-          if (walls) vj = formula::ghost_velocity(p.v[j], p.v[i], p.chi[j], p.chi[i], h);
+          if (walls) vj = formula::ghost_velocity<V>(v_j, v_i, p.chi[j], p.chi[i], h);
         } else {
           eta = p.eta[j];
-          if (walls) vi = formula::ghost_velocity(p.v[i], p.v[j], p.chi[i], p.chi[j], h);
+          if (walls) vi = formula::ghost_velocity<V>(v_i, v_j, p.chi[i], p.chi[j], h);
         }
-        F += formula::morris_factor(eta, Vi, Vj, xij, g, r) * (vi - vj);
+        F += formula::morris_factor<V>(eta, Vi, Vj, xij, g, r) * (vi - vj);
       }
       if (continuity && fluid_i) {
-        div_v += Vj * (p.v[j] - p.v[i]).dot(g);
+        div_v += Vj * (v_j - v_i).dot(g);
         // Diffusion only between particles of one material: across an interface between two
         // fluids the density jumps by the ratio of their rest densities, and diffusing that
         // jump (a density ratio of 100 in configs/stability/density_ratio_100.yaml) drives
@@ -229,19 +245,18 @@ void FluidForces::force(State& st) {
         if (fluid_j && xi_diff > 0.0 && p.material[j] == p.material[i]) {
           if (antuono) {
             // Antuono et al. 2021 form with the linear part of rho removed.
-            const double psi =
-                (p.rho[j] - p.rho[i]) + 0.5 * (p.grad_rho[i] + p.grad_rho[j]).dot(xij);
-            D += 2.0 * xi_diff * psi * (-xij.dot(g) / (r * r)) * Vj;
+            const double psi = (p.rho[j] - p.rho[i]) + 0.5 * (grho_i + head<D>(p.grad_rho[j])).dot(xij);
+            D_rho += 2.0 * xi_diff * psi * (-xij.dot(g) / (r * r)) * Vj;
           } else {
             // Diffuse the fluctuation about rest density (MODEL.md section 3).
             const double fluct = (p.rho[j] - st.rho0(j)) - (p.rho[i] - mi.rho0);
-            D -= 2.0 * xi_diff * Vj * fluct * st.kernel.dWdr(r) / r;
+            D_rho -= 2.0 * xi_diff * Vj * fluct * st.kernel.dWdr(r) / r;
           }
         }
       }
     }
-    p.a[i] += F / p.m[i];
-    if (continuity && fluid_i) p.drho[i] = -rho_i * div_v + D;
+    p.a[i] += widen<D>(F) / p.m[i];
+    if (continuity && fluid_i) p.drho[i] = -rho_i * div_v + D_rho;
   });
 }
 

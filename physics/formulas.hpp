@@ -15,7 +15,9 @@ inline double interface_distance(double chi, double h) { return 2.0 * h * (chi -
 // (MODEL.md section 6). d_f is floored at sqrt(3) h / 12, which also bounds the ratio
 // (d_s <= h gives d_s/d_f <= 6.9). A Morris-style cap of 0.5 on the ratio was tried and moves the
 // effective wall: Poiseuille L2 error 7.1 % with the cap, 0.84 % without (15 across).
-inline Vec ghost_velocity(const Vec& v_s, const Vec& v_f, double chi_s, double chi_f, double h) {
+// (Templated on the vector type: the pair loops use 2- or 3-component vectors.)
+template <class V>
+inline V ghost_velocity(const V& v_s, const V& v_f, double chi_s, double chi_f, double h) {
   const double d_s = std::max(0.0, interface_distance(chi_s, h));
   const double d_f = std::max(std::sqrt(3.0) * h / 12.0, interface_distance(chi_f, h));
   return v_s + (d_s / d_f) * (v_s - v_f);
@@ -23,14 +25,16 @@ inline Vec ghost_velocity(const Vec& v_s, const Vec& v_f, double chi_s, double c
 
 // Artificial viscosity pressure term q (MODEL.md section 6), with the velocity difference
 // reconstructed to the pair midpoint. Returns q, to be multiplied by (rho_i + rho_j).
-inline double artificial_viscosity_q(const Vec& u_tilde, const Vec& xij, double r, double hh,
+template <class V>
+inline double artificial_viscosity_q(const V& u_tilde, const V& xij, double r, double hh,
                                      double c_mean, double zeta) {
   const double mu = std::min(0.0, hh * u_tilde.dot(xij) / (r * r + 0.01 * hh * hh));
   return zeta * (-2.0 * c_mean * mu + mu * mu);
 }
 
 // Morris et al. 1997 viscous force factor: 2 eta V_i V_j (x_ij . grad W)/r^2, times v_ij.
-inline double morris_factor(double eta, double Vi, double Vj, const Vec& xij, const Vec& gW,
+template <class V>
+inline double morris_factor(double eta, double Vi, double Vj, const V& xij, const V& gW,
                             double r) {
   return 2.0 * eta * Vi * Vj * xij.dot(gW) / (r * r);
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Smoothing kernels (MODEL.md section 1). `h` is the support radius (the cutoff).
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -23,10 +24,12 @@ class Kernel {
     if (r >= h_) return 0.0;
     if (base_ == KernelBase::quintic) {
       const double s = 3.0 * r * inv_h_;
-      const double a = 3.0 - s, b = 2.0 - s, c = 1.0 - s;
+      // Branch-free: the clamped terms are exact zeros where they do not apply (the branches
+      // on r were mispredicted about every other pair).
+      const double a = 3.0 - s, b = std::max(2.0 - s, 0.0), c = std::max(1.0 - s, 0.0);
       double w = a * a * a * a * a;
-      if (b > 0.0) w -= 6.0 * b * b * b * b * b;
-      if (c > 0.0) w += 15.0 * c * c * c * c * c;
+      w -= 6.0 * b * b * b * b * b;
+      w += 15.0 * c * c * c * c * c;
       return sigma_ * w;
     }
     const double q = r * inv_h_, u = 1.0 - q;
@@ -38,10 +41,10 @@ class Kernel {
     if (r >= h_) return 0.0;
     if (base_ == KernelBase::quintic) {
       const double s = 3.0 * r * inv_h_;
-      const double a = 3.0 - s, b = 2.0 - s, c = 1.0 - s;
+      const double a = 3.0 - s, b = std::max(2.0 - s, 0.0), c = std::max(1.0 - s, 0.0);
       double d = -5.0 * a * a * a * a;
-      if (b > 0.0) d += 30.0 * b * b * b * b;
-      if (c > 0.0) d -= 75.0 * c * c * c * c;
+      d += 30.0 * b * b * b * b;
+      d -= 75.0 * c * c * c * c;
       return 3.0 * inv_h_ * sigma_ * d;
     }
     const double q = r * inv_h_, u = 1.0 - q;

@@ -48,11 +48,49 @@ Vec KernelGradient::corrected(std::size_t i, const Vec& xij, double r, double dw
   return g;
 }
 
-std::size_t compute_rk_coefficients(Particles& p, const std::vector<double>& volume,
-                                    const NeighborList& nbr, const Kernel& k, const RKSettings& s) {
-  const int dim = p.dim;
-  const int nb = rk_basis_size(s.order, dim);
+namespace {
+
+// One particle's coefficients with compile-time dimension D and basis size NB (order >= 1).
+template <int D, int NB>
+bool moment_inverse(const Particles& p, const std::vector<double>& volume, const NeighborList& nbr,
+                    const Kernel& k, const RKSettings& s, std::size_t i, Eigen::Matrix<double, 4, 10>& c) {
+  using V = VecD<D>;
+  using M = Eigen::Matrix<double, NB, NB>;
   const double inv_h = 1.0 / k.support();
+  M m = M::Zero();
+  double H[NB];
+  // Self term: xi = 0, H = (1, 0, ...).
+  m(0, 0) = volume[i] * k.W0();
+  const V xi = head<D>(p.x[i]);
+  for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
+    const std::uint32_t j = nbr[q];
+    const V xij = xi - head<D>(p.x[j]);
+    const double w = volume[j] * k.W(xij.norm());
+    const V z = xij * inv_h;
+    H[0] = 1.0;
+    for (int a = 0; a < D; ++a) H[1 + a] = z[a];
+    if constexpr (NB > 1 + D) {
+      int n = 1 + D;
+      for (int a = 0; a < D; ++a)
+        for (int b = a; b < D; ++b) H[n++] = z[a] * z[b];
+    }
+    for (int a = 0; a < NB; ++a)
+      for (int b = a; b < NB; ++b) m(a, b) += w * H[a] * H[b];
+  }
+  for (int a = 0; a < NB; ++a)
+    for (int b = 0; b < a; ++b) m(a, b) = m(b, a);
+  Eigen::LDLT<M> ldlt(m);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < s.min_rcond) return false;
+  const M inv = ldlt.solve(M::Identity());
+  for (int row = 0; row <= D; ++row)
+    for (int col = 0; col < NB; ++col) c(row, col) = inv(row, col);
+  return true;
+}
+
+template <int D>
+std::size_t rk_coefficients(Particles& p, const std::vector<double>& volume, const NeighborList& nbr,
+                            const Kernel& k, const RKSettings& s) {
+  using V = VecD<D>;
   const auto n = static_cast<std::ptrdiff_t>(p.n_local);
   std::size_t fallbacks = 0;
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
@@ -66,12 +104,13 @@ std::size_t compute_rk_coefficients(Particles& p, const std::vector<double>& vol
       ++fallbacks;
       continue;
     }
+    const V xi = head<D>(p.x[i]);
     if (s.surface_divr > 0.0) {
       // Free surface (see RKSettings::surface_divr): the plain kernel.
       double divr = 0.0;
       for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
         const std::uint32_t j = nbr[q];
-        const double r = (p.x[i] - p.x[j]).norm();
+        const double r = (xi - head<D>(p.x[j])).norm();
         divr -= volume[j] * k.dWdr(r) * r;
       }
       if (divr < s.surface_divr) {
@@ -82,43 +121,35 @@ std::size_t compute_rk_coefficients(Particles& p, const std::vector<double>& vol
     }
     if (s.order == 0) {
       double S = volume[i] * k.W0();
-      Vec gamma = Vec::Zero();
+      V gamma = V::Zero();
       for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
         const std::uint32_t j = nbr[q];
-        const Vec xij = p.x[i] - p.x[j];
+        const V xij = xi - head<D>(p.x[j]);
         const double r = xij.norm();
         S += volume[j] * k.W(r);
         gamma += volume[j] * (k.dWdr(r) / r) * xij;
       }
       c(0, 0) = 1.0 / S;
-      for (int a = 0; a < dim; ++a) c(1 + a, 1) = gamma[a];
+      for (int a = 0; a < D; ++a) c(1 + a, 1) = gamma[a];
       continue;
     }
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 10, 10> M(nb, nb);
-    M.setZero();
-    double H[10];
-    // Self term: xi = 0, H = (1, 0, ...).
-    M(0, 0) = volume[i] * k.W0();
-    for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
-      const std::uint32_t j = nbr[q];
-      const Vec xij = p.x[i] - p.x[j];
-      const double w = volume[j] * k.W(xij.norm());
-      rk_basis(s.order, dim, xij * inv_h, H);
-      for (int a = 0; a < nb; ++a)
-        for (int b = a; b < nb; ++b) M(a, b) += w * H[a] * H[b];
-    }
-    for (int a = 0; a < nb; ++a)
-      for (int b = 0; b < a; ++b) M(a, b) = M(b, a);
-    Eigen::LDLT<decltype(M)> ldlt(M);
-    if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < s.min_rcond) {
+    const bool ok = s.order == 1 ? moment_inverse<D, 1 + D>(p, volume, nbr, k, s, i, c)
+                                 : moment_inverse<D, 1 + D + D * (D + 1) / 2>(p, volume, nbr, k, s, i, c);
+    if (!ok) {
+      c.setZero();
       p.rk_fallback[i] = 1;
       ++fallbacks;
-      continue;
     }
-    decltype(M) inv = ldlt.solve(decltype(M)::Identity(nb, nb));
-    for (int row = 0; row <= dim; ++row)
-      for (int col = 0; col < nb; ++col) c(row, col) = inv(row, col);
   }
+  return fallbacks;
+}
+
+}  // namespace
+
+std::size_t compute_rk_coefficients(Particles& p, const std::vector<double>& volume,
+                                    const NeighborList& nbr, const Kernel& k, const RKSettings& s) {
+  std::size_t fallbacks = 0;
+  dispatch_dim(p.dim, [&](auto d) { fallbacks = rk_coefficients<decltype(d)::value>(p, volume, nbr, k, s); });
   return fallbacks;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "physics/kernels.hpp"
+#include "solver/dim.hpp"
 #include "solver/particles.hpp"
 
 namespace rheo {
@@ -30,11 +31,47 @@ class KernelGradient {
     if (order_ < 0 || (*fallback_)[i]) return (dw / r) * xij;
     return corrected(i, xij, r, dw);
   }
+  // The same on D-component vectors (solver/dim.hpp), for the dimension-specialised loops.
+  template <int D>
+  VecD<D> at(std::size_t i, const VecD<D>& xij, double r) const {
+    const double dw = k_.dWdr(r);
+    if (order_ < 0 || (*fallback_)[i]) return (dw / r) * xij;
+    return corrected<D>(i, xij, r, dw);
+  }
   // Plain (uncorrected) gradient.
   Vec plain(const Vec& xij, double r) const { return (k_.dWdr(r) / r) * xij; }
 
  private:
   Vec corrected(std::size_t i, const Vec& xij, double r, double dw) const;
+  template <int D>
+  VecD<D> corrected(std::size_t i, const VecD<D>& xij, double r, double dw) const {
+    const auto& c = (*coeffs_)[i].c;
+    if (order_ == 0) {
+      // Gradient of the Shepard kernel W/S: (grad W_ij - W_ij Gamma_i / S_i) / S_i.
+      const double inv_s = c(0, 0);
+      const double w = k_.W(r);
+      VecD<D> g = (dw / r) * xij;
+      for (int a = 0; a < D; ++a) g[a] = (g[a] - w * inv_s * c(1 + a, 1)) * inv_s;
+      return g;
+    }
+    const double inv_h = 1.0 / k_.support();
+    const VecD<D> xi = xij * inv_h;
+    double H[10];
+    H[0] = 1.0;
+    for (int a = 0; a < D; ++a) H[1 + a] = xi[a];
+    int nb = 1 + D;
+    if (order_ >= 2)
+      for (int a = 0; a < D; ++a)
+        for (int b = a; b < D; ++b) H[nb++] = xi[a] * xi[b];
+    const double w = k_.W(r);
+    VecD<D> g;
+    for (int a = 0; a < D; ++a) {
+      double s = 0.0;
+      for (int col = 0; col < nb; ++col) s += c(1 + a, col) * H[col];
+      g[a] = -w * s * inv_h;
+    }
+    return g;
+  }
 
   const Kernel& k_;
   int order_;

@@ -2,24 +2,31 @@
 #include <algorithm>
 
 #include "physics/effects.hpp"
+#include "solver/dim.hpp"
 #include "solver/loops.hpp"
 
 namespace rheo {
 
-void SurfaceDetection::pre_force(State& st) {
+template <int D>
+void SurfaceDetection::classify(State& st) {
+  using V = VecD<D>;
   Particles& p = st.p;
-  const auto grad = st.gradient();
+  const Kernel& k = st.kernel;
   const int dim = st.dim();
   const double threshold = s_.divr_threshold > 0.0 ? s_.divr_threshold : (dim == 2 ? 1.5 : 2.5);
   const int splash = s_.splash_coordination >= 0 ? s_.splash_coordination : (dim == 2 ? 4 : 8);
+  st.volumes(volume_);
+  const std::vector<double>& vol = volume_;
   for_each_owned(p, [&](std::size_t i) {
     double divr = 0.0;
-    Vec gradC = Vec::Zero();
+    V gradC = V::Zero();
+    const V xi = head<D>(p.x[i]);
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
-      const Vec xij = p.x[i] - p.x[j];
-      const Vec g = grad.plain(xij, xij.norm());
-      const double Vj = st.volume(j);
+      const V xij = xi - head<D>(p.x[j]);
+      const double r = xij.norm();
+      const V g = (k.dWdr(r) / r) * xij;  // the plain kernel
+      const double Vj = vol[j];
       divr -= Vj * g.dot(xij);
       gradC += Vj * g;
     }
@@ -27,11 +34,16 @@ void SurfaceDetection::pre_force(State& st) {
     p.divr[i] = divr;
     p.coordination[i] = z;
     const double norm = gradC.norm();
-    p.normal[i] = norm > 0.0 ? Vec(-gradC / norm) : Vec(Vec::Zero());
+    p.normal[i] = norm > 0.0 ? widen<D>(V(-gradC / norm)) : Vec(Vec::Zero());
     p.surface[i] = z < splash           ? SurfaceClass::splash
                    : divr < threshold ? SurfaceClass::surface
                                       : SurfaceClass::bulk;
   });
+}
+
+void SurfaceDetection::pre_force(State& st) {
+  dispatch_dim(st.dim(), [&](auto d) { classify<decltype(d)::value>(st); });
+  Particles& p = st.p;
   st.halo.refresh(p);
   // Bulk particles with a surface neighbour form the layer.
   std::vector<SurfaceClass> cls(p.surface.begin(), p.surface.begin() + static_cast<std::ptrdiff_t>(p.n_local));

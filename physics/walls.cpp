@@ -19,6 +19,15 @@ void Walls::pre_force(State& st) {
   const Kernel& k = st.kernel;
   // Same-phase fraction chi for every particle (self included), used for the ghost velocity.
   for_each_owned(p, [&](std::size_t i) {
+    // Away from the interface every neighbour has i's phase and chi is exactly 1: no kernel
+    // evaluations needed (most particles of a tank scene).
+    bool mixed = false;
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i) && !mixed; ++q)
+      mixed = p.phase[st.neighbors[q]] != p.phase[i];
+    if (!mixed) {
+      p.chi[i] = 1.0;
+      return;
+    }
     double all = k.W0(), same = k.W0();
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];

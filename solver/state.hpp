@@ -30,6 +30,13 @@ struct State {
   int dim() const { return p.dim; }
   double rho0(std::size_t j) const { return materials[static_cast<std::size_t>(p.material[j])].rho0; }
   double volume(std::size_t j) const { return p.m[j] / (p.rho.empty() ? rho0(j) : p.rho[j]); }
+  // Every particle's volume m/rho (owned and halo), for pair loops that read it per pair.
+  void volumes(std::vector<double>& out) const {
+    out.resize(p.size());
+    const auto n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t j = 0; j < n; ++j) out[static_cast<std::size_t>(j)] = volume(static_cast<std::size_t>(j));
+  }
   bool is_fluid(std::size_t j) const { return p.phase[j] == Phase::fluid; }
 
   // Kernel gradient for pair (i, j) seen from i, corrected when an RK kernel is in use.
