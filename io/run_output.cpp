@@ -431,6 +431,9 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
   log.line(fmt::format("{} steps, {} particle-steps, {:.3f} M particle-steps/s, {} frames in {}", st.step,
                        sim.particle_steps(), ps / std::max(elapsed, 1e-12) / 1e6, prog.frames,
                        vtu ? pvd.path() : xmf.path()));
+  if (sim.uses_neighbors() && st.step > steps_at_start)
+    log.line(fmt::format("{:.3f} M pair interactions/s ({:.1f} neighbours per particle)",
+                         sim.pair_steps() / std::max(elapsed, 1e-12) / 1e6, sim.pair_steps() / std::max(ps, 1.0)));
   const double peak = peak_memory_mb();
   log.line(fmt::format("peak memory {:.1f} MB ({:.0f} B per particle)", peak,
                        peak * 1e6 / std::max<double>(1.0, static_cast<double>(st.p.n_local))));

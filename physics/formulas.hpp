@@ -28,7 +28,10 @@ inline V ghost_velocity(const V& v_s, const V& v_f, double chi_s, double chi_f, 
 template <class V>
 inline double artificial_viscosity_q(const V& u_tilde, const V& xij, double r, double hh,
                                      double c_mean, double zeta) {
-  const double mu = std::min(0.0, hh * u_tilde.dot(xij) / (r * r + 0.01 * hh * hh));
+  // min(0, t) without a branch (exactly: (t - |t|)/2 is t or 0 with no rounding); approaching
+  // and receding pairs are mixed about evenly, so a branch here is mispredicted half the time.
+  const double t = hh * u_tilde.dot(xij) / (r * r + 0.01 * hh * hh);
+  const double mu = 0.5 * (t - std::fabs(t));
   return zeta * (-2.0 * c_mean * mu + mu * mu);
 }
 

@@ -1,6 +1,5 @@
 #pragma once
 // Smoothing kernels (MODEL.md section 1). `h` is the support radius (the cutoff).
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -24,9 +23,9 @@ class Kernel {
     if (r >= h_) return 0.0;
     if (base_ == KernelBase::quintic) {
       const double s = 3.0 * r * inv_h_;
-      // Branch-free: the clamped terms are exact zeros where they do not apply (the branches
-      // on r were mispredicted about every other pair).
-      const double a = 3.0 - s, b = std::max(2.0 - s, 0.0), c = std::max(1.0 - s, 0.0);
+      // Branch-free: the clamped terms are exact zeros where they do not apply (branches on r,
+      // or a std::max compiled to one, were mispredicted about every other pair).
+      const double a = 3.0 - s, b = pos(2.0 - s), c = pos(1.0 - s);
       double w = a * a * a * a * a;
       w -= 6.0 * b * b * b * b * b;
       w += 15.0 * c * c * c * c * c;
@@ -41,7 +40,7 @@ class Kernel {
     if (r >= h_) return 0.0;
     if (base_ == KernelBase::quintic) {
       const double s = 3.0 * r * inv_h_;
-      const double a = 3.0 - s, b = std::max(2.0 - s, 0.0), c = std::max(1.0 - s, 0.0);
+      const double a = 3.0 - s, b = pos(2.0 - s), c = pos(1.0 - s);
       double d = -5.0 * a * a * a * a;
       d += 30.0 * b * b * b * b;
       d -= 75.0 * c * c * c * c;
@@ -53,6 +52,9 @@ class Kernel {
   }
 
   double W0() const { return W(0.0); }
+
+  // max(x, 0) without a branch, exactly: (x + |x|)/2 is x or 0 with no rounding.
+  static double pos(double x) { return 0.5 * (x + std::fabs(x)); }
 
  private:
   KernelBase base_ = KernelBase::quintic;

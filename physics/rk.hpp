@@ -34,9 +34,8 @@ class KernelGradient {
   // The same on D-component vectors (solver/dim.hpp), for the dimension-specialised loops.
   template <int D>
   VecD<D> at(std::size_t i, const VecD<D>& xij, double r) const {
-    const double dw = k_.dWdr(r);
-    if (order_ < 0 || (*fallback_)[i]) return (dw / r) * xij;
-    return corrected<D>(i, xij, r, dw);
+    if (order_ < 0 || (*fallback_)[i]) return (k_.dWdr(r) / r) * xij;
+    return corrected<D>(i, xij, r, order_ == 0 ? k_.dWdr(r) : 0.0);  // RK1, RK2 need only W
   }
   // Plain (uncorrected) gradient.
   Vec plain(const Vec& xij, double r) const { return (k_.dWdr(r) / r) * xij; }

@@ -279,6 +279,7 @@ void Simulation::step() {
   st_.time = time_.adaptive ? st_.time + dt
                             : time_origin_ + static_cast<double>(st_.step - step_origin_) * dt;
   particle_steps_ += static_cast<std::int64_t>(p.n_local);
+  pair_steps_ += static_cast<double>(st_.neighbors.pairs());
   if (numerics_.check_every > 0 && st_.step % numerics_.check_every == 0) {
     ScopedTimer t(timers_, "health check");
     check_health();

@@ -85,6 +85,8 @@ class Simulation {
   const std::string& active_bound() const { return active_bound_; }
   const StageTimers& timers() const { return timers_; }
   std::int64_t particle_steps() const { return particle_steps_; }
+  // Neighbour-list entries (ordered pairs within the support) summed over this process's steps.
+  double pair_steps() const { return pair_steps_; }
   int neighbor_builds() const { return builds_; }
 
   // Throws NumericalFailure naming step, particle id and quantity if the state is unhealthy.
@@ -113,6 +115,7 @@ class Simulation {
   std::string active_bound_ = "fixed";
   StageTimers timers_;
   std::int64_t particle_steps_ = 0;
+  double pair_steps_ = 0.0;
   double time_origin_ = 0.0;
   std::int64_t step_origin_ = 0;
   Particles last_good_;

@@ -102,3 +102,13 @@ rheo_test_executable(stability_tests stability 900 stability/test_stability.cpp)
 gtest_discover_tests(stability_tests TEST_SUFFIX .long
                      PROPERTIES LABELS stability_long TIMEOUT 7200 ENVIRONMENT RHEO_STABILITY_LONG=1
                      DISCOVERY_TIMEOUT 60)
+
+# Google Benchmark of the neighbour build and of each stage (tests/benchmarks, docs/performance.md).
+# Not a test: run by postprocess/benchmark.py (scripts/benchmark.sh) or by hand.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(rheo_bench benchmarks/bench_stages.cpp)
+  target_link_libraries(rheo_bench PRIVATE rheo_core benchmark::benchmark)
+  target_compile_options(rheo_bench PRIVATE ${RHEO_WARNINGS})
+  target_compile_definitions(rheo_bench PRIVATE RHEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,372 @@
+#!/usr/bin/python3
+"""Performance benchmark (issue 6): one command, one run, results in docs/performance.md.
+
+    scripts/benchmark.sh                                  # set up, install PySPH, run all (about 25 min)
+    /usr/bin/python3 postprocess/benchmark.py             # the same, the project already built
+    /usr/bin/python3 postprocess/benchmark.py --quick     # small sizes, one repetition (a smoke test)
+    /usr/bin/python3 postprocess/benchmark.py --only stages,reference   # some sections
+
+Sections (all measured in this one run, on this machine):
+  stages     Google Benchmark (build/tests/rheo_bench) of the neighbour build and each stage, 1 thread.
+  reference  the reference scenes of configs/ on one thread, against the per-core figures of the
+             reference implementation's example logs (LAMMPS RHEO): several alternating runs, median.
+  threads    two threads against one on scenes of 1e5 particles and more.
+  scale      time per particle-step and peak memory per particle from 1e4 to 1e6 particles, 2D and 3D.
+  pysph      the same scenes in PySPH (postprocess/pysph_compare.py), same particle counts, 2 threads.
+
+Step times are the solver's own stage timers (the `stage` table at the end of log.txt: the steps,
+without start-up, frames and checkpoints); memory is the process's peak resident set (VmHWM).
+Writes OUT/benchmark.json (default OUT = out/benchmark) and docs/performance.md.
+"""
+import argparse
+import copy
+import datetime
+import json
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+
+try:
+    import yaml
+except ImportError as e:  # pragma: no cover
+    print("benchmark.py needs python3-yaml: %s" % e)
+    sys.exit(77)
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+# Per-core figures of the reference implementation (LAMMPS RHEO example logs, one MPI process),
+# as stated in issue 6, and the scene of configs/ that matches each.
+REFERENCE = [
+    ("dam_break", "dam break", 1.0, 2000),
+    ("taylor_green", "Taylor-Green, RK1", 0.26, 1000),
+    ("ice_cubes", "ice cubes (heat, phase change, bonds)", 0.29, 2000),
+]
+
+
+def load(name):
+    with open(os.path.join(ROOT, "configs", name + ".yaml")) as f:
+        return yaml.safe_load(f)
+
+
+def quiet_output(scene, steps):
+    """No frames or checkpoints beyond the unavoidable first frame: the runs measure the steps."""
+    scene = copy.deepcopy(scene)
+    scene.setdefault("time", {})["steps"] = steps
+    scene["time"].pop("end", None)
+    out = scene.setdefault("output", {})
+    out["every_steps"] = 10 ** 9
+    out.pop("every_time", None)
+    out["thermo_every"] = 10 ** 6
+    out["checkpoint"] = {"at_end": False, "every_wall": 10 ** 6}
+    return scene
+
+
+def run(rheo, scene, outdir, threads):
+    """Runs a scene; returns a dict with particles, steps, stage seconds, M particle-steps/s
+    (from the stage time), pairs per particle, peak MB."""
+    os.makedirs(outdir, exist_ok=True)
+    path = os.path.join(outdir, "scene.yaml")
+    with open(path, "w") as f:
+        yaml.safe_dump(scene, f, sort_keys=False)
+    proc = subprocess.run([rheo, "run", path, "-o", outdir, "--force", "-q", "--no-progress",
+                           "--threads", str(threads)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError("rheo failed (%d) on %s: %s" % (proc.returncode, path, proc.stderr[-2000:]))
+    log = open(os.path.join(outdir, "log.txt")).read()
+    res = {"threads": threads}
+    m = re.search(r"(\d)D, (\d+) particles", log)
+    res["dim"], res["particles"] = int(m.group(1)), int(m.group(2))
+    table = log[log.rindex("\nstage "):]
+    staged = 0.0
+    stages = {}
+    for line in table.splitlines()[1:]:
+        m = re.match(r"(\S.*?)\s+([0-9.]+)\s+([0-9.]+)%$", line)
+        if m:
+            stages[m.group(1)] = float(m.group(2))
+            staged += float(m.group(2))
+    res["stages"] = stages
+    res["step_seconds"] = staged
+    m = re.search(r"(\d+) steps, (\d+) particle-steps", table)
+    res["steps"] = int(m.group(1))
+    res["mps"] = res["particles"] * res["steps"] / staged / 1e6
+    m = re.search(r"\(([0-9.]+) neighbours per particle\)", table)
+    res["neighbours"] = float(m.group(1)) if m else 0.0
+    m = re.search(r"peak memory ([0-9.]+) MB", table)
+    res["peak_mb"] = float(m.group(1))
+    res["bytes_per_particle"] = res["peak_mb"] * 1e6 / res["particles"]
+    return res
+
+
+# ---- scaled scenes -------------------------------------------------------------------------------
+def scale_lengths(node, s):
+    """Scales every box corner of the domain and the bodies (lattice spacing stays)."""
+    if isinstance(node, dict):
+        for k, v in node.items():
+            if k in ("lo", "hi") and isinstance(v, list):
+                node[k] = [x * s for x in v]
+            else:
+                scale_lengths(v, s)
+    elif isinstance(node, list):
+        for v in node:
+            scale_lengths(v, s)
+
+
+def scaled(base, s):
+    sc = copy.deepcopy(base)
+    scale_lengths(sc["domain"], s)
+    for b in sc["bodies"]:
+        scale_lengths(b["shape"], s)
+    # The tank's wall stays three spacings thick: its inner box grows, its outer box grows with it.
+    for b in sc["bodies"]:
+        if b.get("phase") == "solid":
+            inner = b["shape"]["exclude"][0]
+            thick = 3.0
+            b["shape"]["lo"] = [x - thick for x in inner["lo"]]
+            b["shape"]["hi"] = [b["shape"]["hi"][k] if k == 1 else inner["hi"][k] + thick
+                                for k in range(len(inner["hi"]))]
+            if "origin" in b.get("lattice", {}):
+                b["lattice"]["origin"] = list(b["shape"]["lo"])
+            sc["domain"]["lo"] = list(b["shape"]["lo"])
+            sc["domain"]["hi"] = [max(sc["domain"]["hi"][k], b["shape"]["hi"][k]) for k in range(len(inner["hi"]))]
+    return sc
+
+
+def scene_for(base, dim, target, n0):
+    s = (target / n0) ** (1.0 / dim)
+    return scaled(base, s)
+
+
+# ---- sections ------------------------------------------------------------------------------------
+def section_stages(args, result):
+    bench = args.bench
+    out = os.path.join(args.out, "stages.json")
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    cmd = [bench, "--benchmark_format=console", "--benchmark_out=" + out, "--benchmark_out_format=json",
+           "--benchmark_min_time=%s" % ("0.05" if args.quick else "0.5")]
+    if not args.quick:
+        cmd += ["--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true"]
+    subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL)
+    data = json.load(open(out))
+    rows = []
+    for b in data["benchmarks"]:
+        if args.quick or b.get("aggregate_name") == "median":
+            name = b.get("run_name", b["name"])
+            rows.append({"name": name, "us": b["real_time"] if b["time_unit"] == "us" else b["real_time"] / 1e3,
+                         "items_per_second": b.get("items_per_second", 0.0), "pairs_per_second": b.get("pairs/s", 0.0),
+                         "particles": b.get("particles", 0.0)})
+    result["stages"] = rows
+    result["benchmark_context"] = {k: data["context"].get(k) for k in ("library_build_type", "num_cpus", "mhz_per_cpu")}
+
+
+def section_reference(args, result):
+    reps = 1 if args.quick else args.reps
+    runs = {name: [] for name, *_ in REFERENCE}
+    for r in range(reps):  # alternating scenes, so slow phases of the machine hit all of them
+        for name, _, _, steps in REFERENCE:
+            steps = steps // 10 if args.quick else steps
+            res = run(args.rheo, quiet_output(load(name), steps), os.path.join(args.out, "reference", name), 1)
+            runs[name].append(res)
+    rows = []
+    for name, label, ref, _ in REFERENCE:
+        mps = [x["mps"] for x in runs[name]]
+        med = statistics.median(mps)
+        rows.append({"scene": name, "label": label, "particles": runs[name][0]["particles"],
+                     "steps": runs[name][0]["steps"], "runs": mps, "median": med, "reference": ref,
+                     "ratio": med / ref, "neighbours": runs[name][0]["neighbours"]})
+    result["reference"] = rows
+
+
+def scale_ladder(args):
+    sizes = [1e4, 1e5] if args.quick else [1e4, 1e5, 1e6]
+    ladders = []
+    for dim, name in ((2, "dam_break"), (3, "dam_break_3d")):
+        base = load(name)
+        probe = run(args.rheo, quiet_output(base, 2), os.path.join(args.out, "probe", name), 2)
+        for n in sizes:
+            ladders.append((dim, name, n, scene_for(base, dim, n, probe["particles"])))
+    return ladders
+
+
+def steps_for(n, dim, quick):
+    budget = 2e6 if quick else (3e7 if dim == 2 else 1.5e7)  # particle-steps per run
+    return int(max(5, min(400, budget / n)))
+
+
+def section_scale(args, result):
+    rows = []
+    for dim, name, n, sc in scale_ladder(args):
+        steps = steps_for(n, dim, args.quick)
+        res = run(args.rheo, quiet_output(sc, steps), os.path.join(args.out, "scale", "%s_%d" % (name, n)), 2)
+        res.update({"scene": name, "target": n, "us_per_particle_step": 1e6 / (res["mps"] * 1e6)})
+        rows.append(res)
+        print("  scale %dD %8d particles: %.3f us/particle-step, %.0f B/particle" %
+              (dim, res["particles"], res["us_per_particle_step"], res["bytes_per_particle"]), flush=True)
+    result["scale"] = rows
+
+
+def section_threads(args, result):
+    rows = []
+    targets = [1e5] if args.quick else [1e5, 1e6]
+    for dim, name, n, sc in scale_ladder(args):
+        if n not in targets:
+            continue
+        steps = steps_for(n, dim, args.quick)
+        one, two = [], []
+        for r in range(1 if args.quick else 2):
+            for threads, acc in ((1, one), (2, two)):
+                acc.append(run(args.rheo, quiet_output(sc, steps),
+                               os.path.join(args.out, "threads", "%s_%d_%d" % (name, n, threads)), threads))
+        t1 = statistics.median(x["step_seconds"] for x in one)
+        t2 = statistics.median(x["step_seconds"] for x in two)
+        rows.append({"scene": name, "dim": dim, "particles": one[0]["particles"], "steps": steps,
+                     "seconds_1": t1, "seconds_2": t2, "speedup": t1 / t2})
+        print("  threads %s %d particles: %.2f s vs %.2f s, speed-up %.2f" % (name, one[0]["particles"], t1, t2, t1 / t2),
+              flush=True)
+    result["threads"] = rows
+
+
+def section_pysph(args, result):
+    script = os.path.join(HERE, "pysph_compare.py")
+    if not os.path.exists(script):
+        result["pysph"] = {"skipped": "postprocess/pysph_compare.py missing"}
+        return
+    js = os.path.join(args.out, "pysph.json")
+    md = os.path.join(args.out, "pysph.md")
+    cmd = [sys.executable, script, "--rheo", args.rheo, "--json", js, "--markdown", md]
+    if args.quick:
+        cmd.append("--quick")
+    proc = subprocess.run(cmd)
+    if proc.returncode == 77:
+        result["pysph"] = {"skipped": "PySPH not installed (apt-get install python3-pysph)"}
+        return
+    if proc.returncode != 0:
+        raise RuntimeError("pysph_compare.py failed with %d" % proc.returncode)
+    result["pysph"] = {"json": json.load(open(js)), "markdown": open(md).read()}
+
+
+# ---- report --------------------------------------------------------------------------------------
+def machine():
+    info = {"python": platform.python_version(), "kernel": platform.release()}
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                info["cpu"] = line.split(":", 1)[1].strip()
+                break
+        info["cores"] = os.cpu_count()
+        for line in open("/proc/meminfo"):
+            if line.startswith("MemTotal"):
+                info["memory_gb"] = round(int(line.split()[1]) / 1024 ** 2, 1)
+        info["os"] = open("/etc/debian_version").read().strip()
+    except OSError:
+        pass
+    info["compiler"] = subprocess.run(["g++", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    info["commit"] = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                                    text=True).stdout.strip()
+    info["date"] = datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC")
+    return info
+
+
+def report(result, path):
+    m = result["machine"]
+    md = ["# Performance\n",
+          "Measured by `scripts/benchmark.sh` (`postprocess/benchmark.py`) in one run on %s: %s, %s cores, %s GB, "
+          "Debian %s, %s, commit %s. Regenerate with `scripts/benchmark.sh`; every figure below comes from "
+          "that one run (`out/benchmark/benchmark.json`).\n" %
+          (m.get("date"), m.get("cpu"), m.get("cores"), m.get("memory_gb"), m.get("os"), m.get("compiler"), m.get("commit")),
+          "Step times are the solver's own stage timers (the steps only: no start-up, frames or checkpoints). "
+          "The machine is a shared virtual machine; single runs vary by up to 30 %, hence medians of "
+          "alternating runs.\n"]
+    if "reference" in result:
+        md.append("## Per core, against the reference implementation\n")
+        md.append("One thread, %d alternating runs each, median. Reference: the per-core figures of the LAMMPS RHEO "
+                  "example logs (one process) as given in issue 6. Target: 3 x.\n" % len(result["reference"][0]["runs"]))
+        md.append("| scene (configs/) | particles | neighbours per particle | steps | M particle-steps/s (runs) | median | reference | ratio |")
+        md.append("|---|---|---|---|---|---|---|---|")
+        for r in result["reference"]:
+            md.append("| %s (`%s.yaml`) | %d | %.1f | %d | %s | **%.3f** | %.2f | **%.2f x** |" % (
+                r["label"], r["scene"], r["particles"], r["neighbours"], r["steps"],
+                ", ".join("%.3f" % x for x in r["runs"]), r["median"], r["reference"], r["ratio"]))
+        md.append("")
+    if "threads" in result:
+        md.append("## Two threads against one\n")
+        md.append("Scaled dam breaks (2D and 3D), median of alternating runs. Target: at least 1.8 x at 1e5 particles and more.\n")
+        md.append("| scene | particles | steps | 1 thread s | 2 threads s | speed-up |")
+        md.append("|---|---|---|---|---|---|")
+        for r in result["threads"]:
+            md.append("| %s | %d | %d | %.2f | %.2f | **%.2f** |" % (r["scene"], r["particles"], r["steps"], r["seconds_1"],
+                                                                 r["seconds_2"], r["speedup"]))
+        md.append("")
+    if "scale" in result:
+        md.append("## From 1e4 to 1e6 particles\n")
+        md.append("The dam breaks of configs/ scaled up (the lattice spacing kept, the column and tank enlarged, the wall three "
+                  "spacings thick), 2 threads. Memory is the whole process's peak resident set divided by the particle "
+                  "count (it includes the libraries, about 25 MB, which dominate at 1e4). Targets: time per "
+                  "particle-step within 1.5 x over the ladder; under 1 KB per particle in 2D and 2 KB in 3D.\n")
+        md.append("| dim | particles | steps | neighbours per particle | us per particle-step | M particle-steps/s | peak MB | B per particle |")
+        md.append("|---|---|---|---|---|---|---|---|")
+        for r in result["scale"]:
+            md.append("| %dD | %d | %d | %.1f | %.3f | %.3f | %.1f | %.0f |" % (
+                r["dim"], r["particles"], r["steps"], r["neighbours"], r["us_per_particle_step"], r["mps"], r["peak_mb"],
+                r["bytes_per_particle"]))
+        for dim in (2, 3):
+            rows = [r for r in result["scale"] if r["dim"] == dim]
+            if len(rows) > 1:
+                t = [r["us_per_particle_step"] for r in rows]
+                md.append("\n%dD: time per particle-step varies by %.2f x (max / min) from %d to %d particles; "
+                          "memory at the largest size %.0f B per particle." % (
+                              dim, max(t) / min(t), rows[0]["particles"], rows[-1]["particles"], rows[-1]["bytes_per_particle"]))
+        md.append("")
+    if "pysph" in result:
+        md.append("## Side by side with PySPH\n")
+        p = result["pysph"]
+        md.append(p.get("markdown", "Skipped: %s\n" % p.get("skipped")))
+        md.append("")
+    if "stages" in result:
+        md.append("## Stages (Google Benchmark, one thread)\n")
+        ctx = result.get("benchmark_context", {})
+        md.append("`build/tests/rheo_bench`: each stage hook of each effect called again and again on the state of the "
+                  "scene after 20 steps; median of 3 repetitions. Particles/s is particles processed per second by that "
+                  "stage alone; pairs/s counts neighbour-list entries. (Debian's Google Benchmark library reports itself "
+                  "as a %s build; that concerns its own timing loop, not the solver code, which is a Release build.)\n"
+                  % ctx.get("library_build_type", "?"))
+        md.append("| benchmark | us per call | M particles/s | M pairs/s |")
+        md.append("|---|---|---|---|")
+        for r in result["stages"]:
+            md.append("| %s | %.1f | %.2f | %s |" % (r["name"], r["us"], r["items_per_second"] / 1e6,
+                                                   "%.1f" % (r["pairs_per_second"] / 1e6) if r["pairs_per_second"] else ""))
+        md.append("")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("wrote " + path)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--rheo", default=os.path.join(ROOT, "build", "rheo"))
+    ap.add_argument("--bench", default=os.path.join(ROOT, "build", "tests", "rheo_bench"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "benchmark"))
+    ap.add_argument("--docs", default=os.path.join(ROOT, "docs", "performance.md"))
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--only", default="reference,threads,scale,pysph,stages")
+    args = ap.parse_args()
+    args.rheo = os.path.abspath(args.rheo)
+    os.makedirs(args.out, exist_ok=True)
+    result = {"machine": machine()}
+    sections = {"stages": section_stages, "reference": section_reference, "threads": section_threads,
+                "scale": section_scale, "pysph": section_pysph}
+    for name in args.only.split(","):
+        print("benchmark: %s" % name, flush=True)
+        sections[name](args, result)
+        with open(os.path.join(args.out, "benchmark.json"), "w") as f:
+            json.dump(result, f, indent=1)
+    report(result, args.docs)
+
+
+if __name__ == "__main__":
+    main()
