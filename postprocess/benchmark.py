@@ -135,8 +135,24 @@ def scaled(base, s):
     return sc
 
 
-def scene_for(base, dim, target, n0):
-    s = (target / n0) ** (1.0 / dim)
+def count(rheo, scene, outdir):
+    """Particle count of a scene, from `rheo check`."""
+    os.makedirs(outdir, exist_ok=True)
+    path = os.path.join(outdir, "check.yaml")
+    with open(path, "w") as f:
+        yaml.safe_dump(scene, f, sort_keys=False)
+    out = subprocess.run([rheo, "check", path], capture_output=True, text=True, check=True).stdout
+    return int(re.search(r"^particles\s+(\d+)", out, re.M).group(1))
+
+
+def scene_for(rheo, base, dim, target, outdir):
+    """The base scene scaled so that it has about `target` particles (within a few %)."""
+    s = 1.0
+    for _ in range(4):
+        n = count(rheo, scaled(base, s), outdir)
+        if abs(n / target - 1.0) < 0.03:
+            break
+        s *= (target / n) ** (1.0 / dim)
     return scaled(base, s)
 
 
@@ -185,9 +201,8 @@ def scale_ladder(args):
     ladders = []
     for dim, name in ((2, "dam_break"), (3, "dam_break_3d")):
         base = load(name)
-        probe = run(args.rheo, quiet_output(base, 2), os.path.join(args.out, "probe", name), 2)
         for n in sizes:
-            ladders.append((dim, name, n, scene_for(base, dim, n, probe["particles"])))
+            ladders.append((dim, name, n, scene_for(args.rheo, base, dim, n, os.path.join(args.out, "probe"))))
     return ladders
 
 

@@ -112,3 +112,12 @@ if(benchmark_FOUND)
   target_compile_options(rheo_bench PRIVATE ${RHEO_WARNINGS})
   target_compile_definitions(rheo_bench PRIVATE RHEO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+if(benchmark_FOUND)
+  # The benchmark driver end to end at small sizes (a smoke test of the report, not a timing test).
+  add_test(NAME postprocess.benchmark_quick
+           COMMAND ${RHEO_PYTHON} ${PROJECT_SOURCE_DIR}/postprocess/benchmark.py --quick --only reference,stages
+                   --rheo $<TARGET_FILE:rheo> --bench $<TARGET_FILE:rheo_bench>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/benchmark --docs ${CMAKE_CURRENT_BINARY_DIR}/benchmark/performance.md)
+  set_tests_properties(postprocess.benchmark_quick PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "wrote .*performance.md")
+endif()
