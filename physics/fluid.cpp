@@ -56,7 +56,9 @@ void Pressure::pre_force(State& st) {
 void Pressure::dt_bounds(const State& st, std::vector<DtBound>& b) const {
   const Particles& p = st.p;
   double c_max = 0.0, v_max = 0.0;
-  for (std::size_t i = 0; i < p.n_local; ++i) {
+  const auto n = static_cast<std::ptrdiff_t>(p.n_local);
+#pragma omp parallel for schedule(static) reduction(max : c_max, v_max)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (p.phase[i] != Phase::fluid) continue;
     c_max = std::max(c_max, st.materials[static_cast<std::size_t>(p.material[i])].c);
     v_max = std::max(v_max, p.v[i].norm());
@@ -157,7 +159,10 @@ void Viscosity::dt_bounds(const State& st, std::vector<DtBound>& b) const {
   const Particles& p = st.p;
   double bound = std::numeric_limits<double>::infinity();
   const double hh = st.kernel.smoothing_length();
-  for (std::size_t i = 0; i < p.n_local; ++i) {
+  const auto n = static_cast<std::ptrdiff_t>(p.n_local);
+#pragma omp parallel for schedule(static) reduction(min : bound)
+  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
     if (p.phase[i] != Phase::fluid || p.eta[i] <= 0.0) continue;
     const double rho = p.rho.empty() ? st.rho0(i) : p.rho[i];
     bound = std::min(bound, c_visc * hh * hh * rho / p.eta[i]);

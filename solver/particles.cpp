@@ -107,6 +107,27 @@ void Particles::drop_halo() {
   });
 }
 
+void Particles::assign_owned(const Particles& src) {
+  dim = src.dim;
+  n_local = src.n_local;
+  Particles& from_all = const_cast<Particles&>(src);  // for_each_field is non-const; only read
+  int k = 0;
+  for_each_field([&](const char*, auto& dst) {
+    int index = 0;
+    from_all.for_each_field([&](const char*, auto& from) {
+      if (index++ != k) return;
+      if constexpr (std::is_same_v<std::decay_t<decltype(dst)>, std::decay_t<decltype(from)>>) {
+        const std::size_t len = from.empty() ? 0 : n_local;
+        dst.resize(len);
+        const auto n = static_cast<std::ptrdiff_t>(len);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) dst[static_cast<std::size_t>(i)] = from[static_cast<std::size_t>(i)];
+      }
+    });
+    ++k;
+  });
+}
+
 void Particles::reorder(const std::vector<std::size_t>& order) {
   drop_halo();
   for_each_field([&](const char*, auto& f) {

@@ -102,6 +102,9 @@ struct Particles {
 
   // Drops halo copies (indices >= n_local) from every field.
   void drop_halo();
+  // Becomes a copy of src's owned particles (no halo), field by field in parallel, keeping
+  // this object's capacity: the per-step snapshot of the last good state.
+  void assign_owned(const Particles& src);
   // Applies a permutation to the owned particles: new index k holds old index order[k].
   void reorder(const std::vector<std::size_t>& order);
   // Resizes every allocated field to n_local + count and copies halo entry g from src[g];

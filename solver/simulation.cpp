@@ -82,7 +82,9 @@ void Simulation::rebuild_neighbors(bool force) {
   const double skin = numerics_.neighbor_skin * h;
   if (!force && skin > 0.0 && x_at_build_.size() == p.n_local) {
     double max2 = 0.0;
-    for (std::size_t i = 0; i < p.n_local; ++i) max2 = std::max(max2, (p.x[i] - x_at_build_[i]).squaredNorm());
+    const auto n = static_cast<std::ptrdiff_t>(p.n_local);
+#pragma omp parallel for schedule(static) reduction(max : max2)
+    for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, (p.x[i] - x_at_build_[i]).squaredNorm());
     if (4.0 * max2 < skin * skin) {
       refresh_halo();  // same images, current positions and fields
       st_.neighbors.compact(p, h);  // the pairs within the support now, from the candidates
@@ -159,8 +161,7 @@ void Simulation::resume(const RunState& rs) {
     if (k < rs.effects.size()) effects_[k]->load_state(rs.effects[k]);
     effects_[k]->resume(st_);
   }
-  last_good_ = p;
-  last_good_.drop_halo();
+  last_good_.assign_owned(p);
   last_good_time_ = st_.time;
   last_good_step_ = st_.step;
 }
@@ -192,7 +193,9 @@ std::vector<DtBound> Simulation::dt_bounds() const {
   if (!force_.empty()) {
     double a_max = 0.0;
     const Particles& p = st_.p;
-    for (std::size_t i = 0; i < p.n_local; ++i)
+    const auto n = static_cast<std::ptrdiff_t>(p.n_local);
+#pragma omp parallel for schedule(static) reduction(max : a_max)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
       if (p.motion[i] == Motion::free) a_max = std::max(a_max, p.a[i].norm());
     if (a_max > 0.0)
       bounds.push_back({"force", time_.c_force * std::sqrt(st_.kernel.smoothing_length() / a_max)});
@@ -229,8 +232,7 @@ void Simulation::setup() {
   compute_forces();
   choose_dt();
   check_health();
-  last_good_ = st_.p;
-  last_good_.drop_halo();
+  last_good_.assign_owned(st_.p);
 }
 
 void Simulation::step() {
@@ -283,8 +285,7 @@ void Simulation::step() {
   if (numerics_.check_every > 0 && st_.step % numerics_.check_every == 0) {
     ScopedTimer t(timers_, "health check");
     check_health();
-    last_good_ = p;
-    last_good_.drop_halo();
+    last_good_.assign_owned(p);
     last_good_time_ = st_.time;
     last_good_step_ = st_.step;
   }
@@ -308,7 +309,26 @@ void Simulation::check_health() const {
        << what;
     throw NumericalFailure(os.str());
   };
-  for (std::size_t i = 0; i < p.n_local; ++i) {
+  // The scan runs in parallel and finds the lowest index that fails any check; the serial
+  // loop below then starts there and words the message (the same particle and message for any
+  // thread count).
+  const auto n = static_cast<std::ptrdiff_t>(p.n_local);
+  std::ptrdiff_t first_bad = n;
+  const bool density = !p.rho.empty();
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    bool bad = !p.x[i].allFinite() || !p.v[i].allFinite() || !p.a[i].allFinite() ||
+               (!p.e.empty() && !std::isfinite(p.e[i])) || !(p.v[i].norm() <= max_speed_);
+    for (int a = 0; a < d.dim; ++a)
+      bad = bad || (!d.periodic(a) && (p.x[i][a] < d.lo[a] || p.x[i][a] > d.hi[a]));
+    if (density && p.phase[i] == Phase::fluid) {
+      const double ratio = p.rho[i] / st_.rho0(i);
+      bad = bad || !(ratio >= numerics_.density_low && ratio <= numerics_.density_high);
+    }
+    if (bad) first_bad = std::min(first_bad, ii);
+  }
+  for (auto i = static_cast<std::size_t>(first_bad); i < p.n_local; ++i) {
     if (!p.x[i].allFinite()) fail(i, "position is not finite");
     if (!p.v[i].allFinite()) fail(i, "velocity is not finite");
     if (!p.e.empty() && !std::isfinite(p.e[i])) fail(i, "specific energy is not finite");
