@@ -94,6 +94,14 @@ add_test(NAME postprocess.accuracy_cost_quick
                  --docs-dir ${CMAKE_CURRENT_BINARY_DIR}/accuracy_cost/docs)
 set_tests_properties(postprocess.accuracy_cost_quick PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "wrote .*accuracy-cost.md")
+# rheo against PySPH (postprocess/pysph_compare.py) in its quick form, about 1 min: label
+# `benchmark`, not a correctness test. Skipped (77) when PySPH (python3-pysph) cannot be imported.
+add_test(NAME benchmark.pysph_compare_quick
+         COMMAND ${RHEO_PYTHON} ${PROJECT_SOURCE_DIR}/postprocess/pysph_compare.py --quick
+                 --rheo $<TARGET_FILE:rheo> --out ${CMAKE_CURRENT_BINARY_DIR}/pysph_compare
+                 --json ${CMAKE_CURRENT_BINARY_DIR}/pysph_compare/quick.json)
+set_tests_properties(benchmark.pysph_compare_quick PROPERTIES LABELS benchmark SKIP_RETURN_CODE 77 TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "wrote .*quick.json" FAIL_REGULAR_EXPRESSION "FAILED")
 
 # The hard-cases suite (tests/stability/README.md). Short form: label `stability`, part of the
 # default run (scripts/test.sh). Long form: the same tests with RHEO_STABILITY_LONG=1 (ten times

@@ -1,0 +1,73 @@
+# 2D dam break of PySPH's example `pysph.examples.dam_break_2d` (PySPH 1.0b1, Debian
+# python3-pysph; its default WCSPH scheme), the same geometry and particles, for
+# postprocess/pysph_compare.py. PySPH's coordinates minus dx/2 on both axes, so that the wall
+# faces are x = 0 and y = 0 here (PySPH puts its innermost wall particles at 0):
+#  - fluid column: 34 x 67 particles (2278, PySPH's count) on PySPH's lattice (get_2d_block
+#    spaces 34 points over 1 m: 1/33 m), first row and column one wall dx from the innermost
+#    wall particles, mass 0.9 kg/m each (PySPH's m = dx^2 rho0): 34/33 m wide, 67/33 m high
+#    from the wall faces;
+#  - tank: 4 layers of fixed wall particles on the same lattice (PySPH's num_layers = 4), floor
+#    and two side walls 4.11 m high, inner faces at x = 0 and x = 3.99 m (1660 particles);
+#  - water: rho0 = 1000, Tait EoS gamma = 7 (tait_water), c0 = 10 sqrt(2 g 2) = 62.64 m/s,
+#    inviscid (PySPH's nu = 0), Monaghan artificial viscosity alpha = 0.1 on fluid and
+#    fluid-wall pairs, gravity 9.81.
+# End time 0.7 s (T = t sqrt(2 g / L) = 3.05, the end of the Koshizuka & Oka data), not PySPH's
+# tf = 2.5 s: PySPH 1.0b1's run (2 OpenMP threads) lost its step after the surge hit the right
+# wall (adaptive dt from 1.8e-4 s to 1e-5 s at t = 0.8-1.0 s) and died with a segmentation
+# fault at t = 1.01 s.
+# Kernel: rheo's quintic spline with support 3 dx (PySPH: WendlandQuintic C2, support
+# 2h = 2.6 dx). Adaptive step, CFL 0.2 on hh = dx (PySPH: adaptive, CFL 0.3 on h = 1.3 dx).
+# Measured (t <= 0.15 s, kinetic energy against PySPH's): rheo's wendland_c4 at support 2.6 dx
+# or 3 dx is unstable from CFL 0.15 up, the quintic from CFL 0.25 up; quintic at 0.2 matches
+# PySPH's kinetic energy within 1 %.
+# Only PySPH's default dx = 0.03 is mirrored: the example computes its particle mass and h
+# from the module's dx, so its --dx option changes the lattice but not m and h.
+title: Dam break, PySPH dam_break_2d geometry (benchmark)
+dimension: 2
+domain:
+  lo: [-0.1201, -0.1201]
+  hi: [4.1101, 12.0]
+  boundary: [wall, open]
+kernel:
+  type: quintic
+  support_radius: 0.09           # 3 dx
+materials:
+  water:
+    density: 1000.0
+    sound_speed: 62.64
+    eos: tait_water
+  wall:
+    density: 1000.0
+    sound_speed: 62.64
+    eos: tait_water
+bodies:
+  - name: column
+    material: water
+    shape: {type: box, lo: [0, 0], hi: [1.0303, 2.0303]}
+    lattice: {type: square, spacing: 0.030303030303, origin: [-0.00015, -0.00015], offset: 0.5}
+    mass: 0.9
+    hydrostatic: true
+  - name: tank
+    material: wall
+    phase: solid
+    motion: fixed
+    shape:
+      type: box
+      lo: [-0.12, -0.12]
+      hi: [4.11, 4.11]
+      exclude: [{type: box, lo: [0, 0], hi: [3.99, 4.2]}]
+    lattice: {type: square, spacing: 0.03, offset: 0.5, origin: [-0.12, -0.12]}
+effects:
+  continuity: {}
+  pressure: {cfl: 0.2}
+  artificial_viscosity: {coefficient: 0.1, reconstruct: false, walls: true}
+  walls: {}
+  gravity: {acceleration: [0, -9.81]}
+time:
+  dt: 2.0e-4                     # s, the largest step; the CFL bound decides
+  adaptive: true
+  end_time: 0.7                # s
+output:
+  every_time: 0.01
+  thermo_every: 100
+  checkpoint: {at_end: false, every_wall: 0}

@@ -1,0 +1,475 @@
+#!/usr/bin/python3
+"""rheo against PySPH on the same scenes, threads and end times (issue 6, acceptance item 1).
+
+Runs, one after the other on this machine:
+  1. PySPH's example `pysph.examples.taylor_green` with its EDAC scheme (Re = 100, U = L = 1,
+     c0 = 10, nx x nx particles, t = 2) and rheo on configs/bench/pysph_taylor_green.yaml, the
+     same flow in the same units and particle count;
+  2. PySPH's example `pysph.examples.dam_break_2d` with its default WCSPH scheme (1 x 2 m column
+     in a 4 m tank, dx = 0.03 m, 2278 fluid and 1660 wall particles) and rheo on
+     configs/bench/pysph_dam_break.yaml, the same geometry and particles, both to t = 0.7 s
+     (T = 3.05, the end of the experiment's data; PySPH's own tf = 2.5 s ends in a segmentation
+     fault at t = 1.01 s here, after its adaptive step collapsed when the surge hit the far wall);
+then prints one table of wall time and error per code and scene, and the ratio of wall times.
+
+Wall time is each code's own timing of its time loop, output writing included: PySPH's
+"Run took" (Application.solve, in its log) and rheo's "total (wall)" (log.txt). Neither
+includes the interpreter's or the program's start-up, the set-up of the particles, or PySPH's
+one-time Cython compilation: each PySPH example is run once with --max-steps 2 beforehand, so
+that the compiled extension is in ~/.pysph. The process wall time (start to exit, which adds
+PySPH's post-processing plots) and the CPU time (user + system) are reported too.
+
+Errors, computed here the same way from both codes' output files:
+  - Taylor-Green at the end time: the L1 error of the speed, mean| |v| - |v_exact| | /
+    mean |v_exact| (PySPH's own "l1" of the example's post_process), also the error of the
+    largest speed against U exp(-8 pi^2 t / Re) ("linf") and of the kinetic energy;
+  - dam break: the surge front, Z = x_front / L against T = t sqrt(2 g / L), x from the left
+    wall's face, L = 34/33 m the column width from that face, the front the largest fluid x
+    with another fluid particle within 3 dx behind it (postprocess/dam_break_front.py's rule);
+    the error is the worst |Z / Z_Koshizuka_Oka - 1| over the frames with T <= 2.5.
+
+    /usr/bin/python3 postprocess/pysph_compare.py                  # the full comparison, ~6 min
+    /usr/bin/python3 postprocess/pysph_compare.py --quick --json q.json   # a smoke test, ~1 min
+
+Needs PySPH (Debian: apt-get install -y python3-pysph); exits with 77 when it cannot be
+imported, and installs nothing. Run it with the Python that has PySPH (/usr/bin/python3).
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+try:
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+except ImportError as e:  # pragma: no cover
+    print("pysph_compare.py needs numpy and vtk (Debian: python3-numpy python3-vtk9): %s" % e)
+    sys.exit(77)
+
+# The experiment, from postprocess/dam_break_front.py (Koshizuka & Oka 1996: T, Z).
+KOSHIZUKA_OKA = np.array([
+    (0.0, 1.000), (0.381, 1.111), (0.769, 1.252), (1.153, 1.505), (1.537, 1.892),
+    (1.935, 2.241), (2.323, 2.615), (2.719, 3.003), (3.096, 3.624)])
+
+RE, U, C0 = 100.0, 1.0, 10.0           # pysph/examples/taylor_green.py: L = 1, U = 1, c0 = 10 U
+DAM_DX, DAM_G = 0.03, 9.81              # pysph/examples/dam_break_2d.py: dx, g
+DAM_L = 34.0 / 33.0                     # column width from the wall face (34 particles 1/33 m apart)
+DAM_X0_PYSPH = DAM_DX / 2               # PySPH's wall face: innermost wall particles at x = 0
+
+
+def pysph_available():
+    try:
+        import pysph  # noqa: F401
+        from pysph.solver.utils import load  # noqa: F401
+        return True
+    except ImportError:
+        return False
+
+
+# ---- running and timing ------------------------------------------------------------------------
+def cpu_snapshot():
+    """(total, idle) jiffies of all cores from /proc/stat, or None."""
+    try:
+        with open("/proc/stat") as f:
+            v = [float(x) for x in f.readline().split()[1:]]
+        return sum(v), v[3] + (v[4] if len(v) > 4 else 0.0)
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def busy_between(a, b):
+    """Busy cores on average between two snapshots (all processes), or NaN."""
+    if a is None or b is None or b[0] <= a[0]:
+        return float("nan")
+    return (os.cpu_count() or 1) * (1.0 - (b[1] - a[1]) / (b[0] - a[0]))
+
+
+def busy_cores(seconds=1.0):
+    """CPU cores kept busy by other processes over the next `seconds`, or NaN."""
+    a = cpu_snapshot()
+    time.sleep(seconds)
+    return busy_between(a, cpu_snapshot())
+
+
+def wait_for_quiet(limit, threshold=0.3):
+    """Waits up to `limit` s until other processes use less than `threshold` cores; returns
+    the busy cores measured last."""
+    start = time.time()
+    busy = busy_cores()
+    while busy > threshold and time.time() - start < limit:
+        time.sleep(4.0)
+        busy = busy_cores()
+    return busy
+
+
+def run_timed(cmd, log_path, env=None, wait=0.0):
+    """Runs cmd with stdout and stderr to log_path; returns (exit code, process wall s,
+    CPU s (user + system), cores busy with other processes just before the run and on average
+    during it (all busy cores less the run's own CPU time))."""
+    busy = wait_for_quiet(wait) if wait > 0 else busy_cores()
+    with open(log_path, "w") as log:
+        a = cpu_snapshot()
+        start = time.time()
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=ROOT)
+        _, status, usage = os.wait4(proc.pid, 0)
+        wall = time.time() - start
+        b = cpu_snapshot()
+    code = os.waitstatus_to_exitcode(status)
+    cpu = usage.ru_utime + usage.ru_stime
+    others = max(0.0, busy_between(a, b) - cpu / max(wall, 1e-9))
+    return code, wall, cpu, dict(before=busy, during=others)
+
+
+def pysph_env(threads):
+    env = dict(os.environ)
+    env["OMP_NUM_THREADS"] = str(threads)
+    return env
+
+
+def pysph_cmd(example, args):
+    return [sys.executable, "-m", "pysph.examples." + example, "--openmp"] + args
+
+
+def pysph_warm(example, args, outdir, threads):
+    """One two-step run with the same options, so that the timed run finds its extension
+    compiled (the compile happens in set-up and, for some examples, in the first step)."""
+    d = outdir + "_warmup"
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    code, wall, _, _ = run_timed(pysph_cmd(example, args + ["--max-steps", "2", "--disable-output", "-d", d]),
+                                 os.path.join(d, "stdout.txt"), pysph_env(threads))
+    if code != 0:
+        raise RuntimeError("PySPH warm-up run failed (exit %d), see %s" % (code, d))
+    return wall
+
+
+def pysph_run(example, args, outdir, threads, wait):
+    shutil.rmtree(outdir, ignore_errors=True)
+    os.makedirs(outdir)
+    code, wall, cpu, busy = run_timed(pysph_cmd(example, args + ["-d", outdir]),
+                                      os.path.join(outdir, "stdout.txt"), pysph_env(threads), wait)
+    if code != 0:
+        raise RuntimeError("PySPH %s failed (exit %d), see %s" % (example, code, outdir))
+    loop = float("nan")
+    for log in glob.glob(os.path.join(outdir, "*.log")):
+        for line in open(log):
+            m = re.search(r"Run took: ([0-9.]+) secs", line)
+            if m:
+                loop = float(m.group(1))
+    return dict(loop_wall_s=loop, process_wall_s=wall, cpu_s=cpu, other_cores_before=busy["before"],
+                other_cores_during=busy["during"])
+
+
+def pysph_frames(outdir, array):
+    """[(t, iteration, particle array)] of the output files, in time order."""
+    from pysph.solver.utils import get_files, load
+    out = []
+    for f in get_files(outdir):
+        d = load(f)
+        out.append((float(d["solver_data"]["t"]), int(d["solver_data"]["count"]), d["arrays"][array]))
+    out.sort(key=lambda r: r[0])
+    return out
+
+
+def rheo_run(rheo, scene, outdir, threads, sets, wait):
+    cmd = [rheo, "run", scene, "-o", outdir, "--force", "-q", "--no-progress", "--threads", str(threads)]
+    for s in sets:
+        cmd += ["--set", s]
+    os.makedirs(outdir, exist_ok=True)
+    code, wall, cpu, busy = run_timed(cmd, outdir + ".stdout.txt", None, wait)
+    if code != 0:
+        raise RuntimeError("rheo failed on %s (exit %d), see %s/log.txt" % (scene, code, outdir))
+    loop, steps, stages = float("nan"), 0, []
+    for line in open(os.path.join(outdir, "log.txt")):
+        m = re.match(r"total \(wall\)\s+([0-9.]+)", line)
+        if m:
+            loop = float(m.group(1))
+        m = re.match(r"(\d+) steps, (\d+) particle-steps", line)
+        if m:
+            steps = int(m.group(1))
+        m = re.match(r"(\S[\w ]*?)\s+([0-9.]+)\s+([0-9.]+)%$", line.strip())
+        if m:
+            stages.append((m.group(1), float(m.group(2))))
+    return dict(loop_wall_s=loop, process_wall_s=wall, cpu_s=cpu, other_cores_before=busy["before"],
+                other_cores_during=busy["during"], steps=steps, stages=stages)
+
+
+def rheo_frames(outdir):
+    """[(t, positions (n, 3), point arrays)] of particles.pvd."""
+    pvd = open(os.path.join(outdir, "particles.pvd")).read()
+    out = []
+    for t, f in re.findall(r'timestep="([^"]+)" group="" part="0" file="([^"]+)"', pvd):
+        r = vtkXMLUnstructuredGridReader()
+        r.SetFileName(os.path.join(outdir, f))
+        r.Update()
+        g = r.GetOutput()
+        pd = g.GetPointData()
+        data = {pd.GetArrayName(k): vtk_to_numpy(pd.GetArray(k)) for k in range(pd.GetNumberOfArrays())}
+        out.append((float(t), vtk_to_numpy(g.GetPoints().GetData()), data))
+    return out
+
+
+# ---- errors ------------------------------------------------------------------------------------
+def tg_errors(t, x, y, u, v, m):
+    """The example's exact solution (pysph/examples/taylor_green.py, exact_solution):
+    u = -U e^{bt} cos(2 pi x) sin(2 pi y), v = U e^{bt} sin(2 pi x) cos(2 pi y), b = -8 pi^2 / Re."""
+    f = U * math.exp(-8.0 * math.pi ** 2 * t / RE)
+    ue = -f * np.cos(2 * np.pi * x) * np.sin(2 * np.pi * y)
+    ve = f * np.sin(2 * np.pi * x) * np.cos(2 * np.pi * y)
+    speed, speed_e = np.hypot(u, v), np.hypot(ue, ve)
+    return dict(l1=float(np.mean(np.abs(speed - speed_e)) / np.mean(speed_e)),
+                linf=float(abs(speed.max() - f) / f),
+                ke=float(np.sum(m * speed ** 2) / np.sum(m * speed_e ** 2) - 1.0))
+
+
+def leading_edge(xs, spacing):
+    """postprocess/dam_break_front.py's front: the largest x that has another fluid particle
+    within 3 spacings behind it (isolated droplets ahead are skipped)."""
+    fx = np.sort(xs)[::-1]
+    for k in range(len(fx) - 1):
+        if fx[k] - fx[k + 1] < 3.0 * spacing:
+            return float(fx[k])
+    return float(fx[-1])
+
+
+def front_rows(frames, tmax=2.5):
+    """frames: [(t, fluid x measured from the wall face)] -> [(T, Z, Z_exp, rel. error)]."""
+    rows = []
+    for t, xs in frames:
+        T = t * math.sqrt(2.0 * DAM_G / DAM_L)
+        if T > tmax + 1e-9:
+            continue
+        Z = leading_edge(xs, DAM_DX) / DAM_L
+        Zexp = float(np.interp(T, KOSHIZUKA_OKA[:, 0], KOSHIZUKA_OKA[:, 1]))
+        rows.append((T, Z, Zexp, Z / Zexp - 1.0))
+    return rows
+
+
+# ---- the two scenes ----------------------------------------------------------------------------
+def taylor_green(args, out):
+    nx, tf, th = args.nx, args.tg_tf, args.threads
+    rows = []
+    # PySPH: EDAC (with its transport velocity and background pressure c0^2), quintic, h = dx.
+    pargs = ["--scheme", "edac", "--nx", str(nx), "--tf", repr(tf), "--pfreq", "1000000000", "-q"]
+    pd = os.path.join(out, "pysph_taylor_green")
+    warm = pysph_warm("taylor_green", pargs, pd, th)
+    print("PySPH taylor_green warm-up (compile) %.1f s" % warm, flush=True)
+    res = pysph_run("taylor_green", pargs, pd, th, args.wait_quiet)
+    t, count, fl = pysph_frames(pd, "fluid")[-1]
+    err = tg_errors(t, fl.x, fl.y, fl.u, fl.v, fl.m)
+    rows.append(dict(code="PySPH " + pysph_version(), scene="taylor_green", scheme="EDAC (pysph.examples.taylor_green "
+                     "--scheme edac)", particles=int(fl.get_number_of_particles()), fluid_particles=int(
+                         fl.get_number_of_particles()), steps=count, end_time=t, threads=th,
+                     error_measure="L1 speed error at t = %g" % tf, error=err["l1"], errors=err, **res))
+    # rheo: configs/bench/pysph_taylor_green.yaml at nx x nx.
+    scene = os.path.join(ROOT, "configs", "bench", "pysph_taylor_green.yaml")
+    sets = ["time.end_time=%r" % tf, "output.every_time=%r" % tf]
+    if nx != 50:
+        sets += ["bodies.0.lattice.spacing=%r" % (1.0 / nx), "kernel.support_radius=%r" % (3.0 / nx),
+                 "time.dt=%r" % (0.1 / ((C0 + U) * nx)), "effects.continuity.diffusion=%r" % (9.0 / nx)]
+    rd = os.path.join(out, "rheo_taylor_green")
+    res = rheo_run(args.rheo, scene, rd, th, sets, args.wait_quiet)
+    t, x, d = rheo_frames(rd)[-1]
+    m = np.ones(len(x))  # equal masses
+    err = tg_errors(t, x[:, 0], x[:, 1], d["velocity"][:, 0], d["velocity"][:, 1], m)
+    rows.append(dict(code="rheo", scene="taylor_green", scheme="RK1, shifting, continuity + diffusion "
+                     "(configs/bench/pysph_taylor_green.yaml)", particles=len(x), fluid_particles=len(x),
+                     end_time=t, threads=th, error_measure="L1 speed error at t = %g" % tf, error=err["l1"],
+                     errors=err, **res))
+    return rows
+
+
+def dam_break(args, out):
+    tf, th = args.dam_tf, args.threads
+    rows = []
+    pargs = ["--tf", repr(tf), "--pfreq", str(args.dam_pfreq), "-q"]
+    pd = os.path.join(out, "pysph_dam_break")
+    warm = pysph_warm("dam_break_2d", pargs, pd, th)
+    print("PySPH dam_break_2d warm-up (compile) %.1f s" % warm, flush=True)
+    res = pysph_run("dam_break_2d", pargs, pd, th, args.wait_quiet)
+    frames = pysph_frames(pd, "fluid")
+    from pysph.solver.utils import load, get_files
+    nwall = int(load(get_files(pd)[0])["arrays"]["boundary"].get_number_of_particles())
+    fr = front_rows([(t, a.x - DAM_X0_PYSPH) for t, _, a in frames])
+    t_end, count, fl = frames[-1]
+    rows.append(dict(code="PySPH " + pysph_version(), scene="dam_break", scheme="WCSPH (pysph.examples.dam_break_2d)",
+                     particles=int(fl.get_number_of_particles()) + nwall,
+                     fluid_particles=int(fl.get_number_of_particles()), steps=count, end_time=t_end, threads=th,
+                     error_measure="worst front error vs Koshizuka & Oka, T <= 2.5",
+                     error=max(abs(r[3]) for r in fr) if fr else float("nan"), front=fr, **res))
+    scene = os.path.join(ROOT, "configs", "bench", "pysph_dam_break.yaml")
+    rd = os.path.join(out, "rheo_dam_break")
+    res = rheo_run(args.rheo, scene, rd, th, ["time.end_time=%r" % tf], args.wait_quiet)
+    frames = rheo_frames(rd)
+    fr = front_rows([(t, x[d["phase"] == 0, 0]) for t, x, d in frames])
+    t_end, x, d = frames[-1]
+    rows.append(dict(code="rheo", scene="dam_break", scheme="quintic, continuity + diffusion, Monaghan AV 0.1 "
+                     "(configs/bench/pysph_dam_break.yaml)", particles=len(x),
+                     fluid_particles=int(np.sum(d["phase"] == 0)), end_time=t_end, threads=th,
+                     error_measure="worst front error vs Koshizuka & Oka, T <= 2.5",
+                     error=max(abs(r[3]) for r in fr) if fr else float("nan"), front=fr, **res))
+    return rows
+
+
+def pysph_version():
+    import pysph
+    return getattr(pysph, "__version__", "?")
+
+
+# ---- report ------------------------------------------------------------------------------------
+def machine():
+    cpu = platform.processor() or "?"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return "%s, %s, %d cores" % (platform.node(), cpu, os.cpu_count() or 0)
+
+
+def add_ratios(rows):
+    for scene in sorted({r["scene"] for r in rows}):
+        p = [r for r in rows if r["scene"] == scene and r["code"].startswith("PySPH")]
+        q = [r for r in rows if r["scene"] == scene and r["code"] == "rheo"]
+        if p and q:
+            ratio = p[0]["loop_wall_s"] / q[0]["loop_wall_s"]
+            q[0]["speedup_vs_pysph"] = ratio
+            q[0]["cpu_speedup_vs_pysph"] = p[0]["cpu_s"] / q[0]["cpu_s"]
+            q[0]["error_le_pysph"] = bool(q[0]["error"] <= p[0]["error"])
+            q[0]["meets_10x_at_equal_error"] = bool(ratio >= 10.0 and q[0]["error"] <= p[0]["error"])
+
+
+COLS = ["code", "scene", "particles", "fluid_particles", "steps", "end_time", "threads", "loop_wall_s",
+        "process_wall_s", "cpu_s", "other_cores_during", "error_measure", "error", "speedup_vs_pysph"]
+
+
+def fmt(v):
+    if isinstance(v, float):
+        return "%.4g" % v
+    return str(v)
+
+
+def table(rows):
+    lines = ["| " + " | ".join(COLS) + " |", "|" + "---|" * len(COLS)]
+    for r in rows:
+        lines.append("| " + " | ".join(fmt(r.get(c, "")) for c in COLS) + " |")
+    return lines
+
+
+def markdown(rows, args, started):
+    md = ["## rheo against PySPH (`postprocess/pysph_compare.py`)", "",
+          "Run on %s, %s, `%s`." % (machine(), started, " ".join(["pysph_compare.py"] + sys.argv[1:])), "",
+          "`loop_wall_s`: each code's own time of its time loop with output writing (PySPH's "
+          "\"Run took\", rheo's \"total (wall)\"), excluding start-up, set-up and PySPH's Cython "
+          "compilation (a two-step warm-up run first). `process_wall_s`: start to exit. `cpu_s`: "
+          "user + system CPU of the process. `other_cores_during`: cores kept busy by other "
+          "processes during the run, on average (all busy cores less the run's own CPU time; the "
+          "timings are only comparable when it is about 0). "
+          "`speedup_vs_pysph`: PySPH's loop wall / rheo's. Errors are computed by this script from "
+          "both codes' output files in the same way (see its docstring).", ""]
+    return md + table(rows) + [""] + notes(rows)
+
+
+def notes(rows):
+    md = []
+    for r in rows:
+        if "errors" in r:
+            e = r["errors"]
+            md.append("- %s, %s: L1 speed error %.4f, max-speed error %.4f, kinetic-energy error %+.4f "
+                      "at t = %.4g; %s." % (r["code"], r["scene"], e["l1"], e["linf"], e["ke"], r["end_time"],
+                                             r["scheme"]))
+        if "front" in r and r["front"]:
+            worst = max(r["front"], key=lambda f: abs(f[3]))
+            md.append("- %s, %s: worst front error %+.4f at T = %.3f (Z = %.3f, experiment %.3f), "
+                      "%d frames with T <= 2.5; %s." % (r["code"], r["scene"], worst[3], worst[0], worst[1],
+                                                        worst[2], len(r["front"]), r["scheme"]))
+        if r.get("stages"):
+            tot = sum(s for _, s in r["stages"] if _ != "total (wall)")
+            parts = ", ".join("%s %.0f%%" % (n, 100 * s / tot) for n, s in r["stages"]
+                              if n != "total (wall)" and tot > 0 and s / tot >= 0.03)
+            md.append("- rheo %s, where its time goes (log.txt): %s." % (r["scene"], parts))
+    for r in rows:
+        if "meets_10x_at_equal_error" in r:
+            md.append("- %s: rheo %.2fx faster than PySPH (loop wall; CPU time %.2fx), error %s PySPH's: "
+                      "10x at equal or smaller error %s." % (
+                          r["scene"], r["speedup_vs_pysph"], r["cpu_speedup_vs_pysph"],
+                          "<=" if r["error_le_pysph"] else ">", "met" if r["meets_10x_at_equal_error"] else "NOT met"))
+    return md
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rheo", default=os.path.join(ROOT, "build", "rheo"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "pysph-compare"))
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--nx", type=int, default=None, help="Taylor-Green particles across (default 50, PySPH's)")
+    ap.add_argument("--tg-tf", type=float, default=None, help="Taylor-Green end time (default 2)")
+    ap.add_argument("--dam-tf", type=float, default=None,
+                    help="dam-break end time (default 0.7 s; PySPH's own 2.5 s crashes at 1.01 s, see the docstring)")
+    ap.add_argument("--dam-pfreq", type=int, default=100, help="PySPH's output interval in steps (dam break)")
+    ap.add_argument("--only", choices=["taylor_green", "dam_break"], action="append")
+    ap.add_argument("--quick", action="store_true", help="Taylor-Green 20 x 20 to t = 0.05, dam break to 0.02 s")
+    ap.add_argument("--wait-quiet", type=float, default=0.0, metavar="S",
+                    help="before each timed run, wait up to S seconds for other processes to leave the cores")
+    ap.add_argument("--json", metavar="FILE")
+    ap.add_argument("--markdown", metavar="FILE")
+    args = ap.parse_args()
+    if not pysph_available():
+        print("pysph_compare.py: PySPH cannot be imported by %s; install it with "
+              "'apt-get install -y python3-pysph' (Debian) and run this script with /usr/bin/python3. "
+              "Skipped." % sys.executable)
+        return 77
+    if not os.access(args.rheo, os.X_OK):
+        print("pysph_compare.py: no rheo executable at %s (build it, or give --rheo)" % args.rheo)
+        return 2
+    if args.nx is None:
+        args.nx = 20 if args.quick else 50
+    if args.tg_tf is None:
+        args.tg_tf = 0.05 if args.quick else 2.0
+    if args.dam_tf is None:
+        args.dam_tf = 0.02 if args.quick else 0.7
+    if args.quick:
+        args.dam_pfreq = min(args.dam_pfreq, 20)
+    os.makedirs(args.out, exist_ok=True)
+    started = time.strftime("%Y-%m-%d %H:%M")
+    rows, failed = [], []
+    for name, fn in (("taylor_green", taylor_green), ("dam_break", dam_break)):
+        if args.only and name not in args.only:
+            continue
+        try:
+            rows += fn(args, args.out)
+        except RuntimeError as e:  # a failed run: report it, go on with the other scene
+            print("pysph_compare.py: FAILED %s" % e, flush=True)
+            failed.append("%s: %s" % (name, e))
+    if not rows:
+        return 1
+    add_ratios(rows)
+    print("\n".join(table(rows) + [""] + notes(rows)))
+    md = markdown(rows, args, started)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(dict(machine=machine(), started=started, argv=sys.argv[1:], rows=rows, failed=failed), f,
+                      indent=1)
+        print("wrote %s" % args.json)
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write("\n".join(md + ["- FAILED: " + m for m in failed]) + "\n")
+        print("wrote %s" % args.markdown)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
