@@ -369,9 +369,9 @@ def table(rows):
     return lines
 
 
-def markdown(rows, args, started):
+def markdown(rows, args, started, where, argv):
     md = ["## rheo against PySPH (`postprocess/pysph_compare.py`)", "",
-          "Run on %s, %s, `%s`." % (machine(), started, " ".join(["pysph_compare.py"] + sys.argv[1:])), "",
+          "Run on %s, %s, `%s`." % (where, started, " ".join(["pysph_compare.py"] + argv)), "",
           "`loop_wall_s`: each code's own time of its time loop with output writing (PySPH's "
           "\"Run took\", rheo's \"total (wall)\"), excluding start-up, set-up and PySPH's Cython "
           "compilation (a two-step warm-up run first). `process_wall_s`: start to exit. `cpu_s`: "
@@ -379,7 +379,10 @@ def markdown(rows, args, started):
           "processes during the run, on average (all busy cores less the run's own CPU time; the "
           "timings are only comparable when it is about 0). "
           "`speedup_vs_pysph`: PySPH's loop wall / rheo's. Errors are computed by this script from "
-          "both codes' output files in the same way (see its docstring).", ""]
+          "both codes' output files in the same way (see its docstring). The dam break ends at "
+          "t = %g s, not at PySPH's tf = 2.5 s: PySPH 1.0b1 ended that run with a segmentation fault at "
+          "t = 1.01 s, after its adaptive step fell from 1.8e-4 to 1e-5 s once the surge hit the far wall." % args.dam_tf,
+          ""]
     return md + table(rows) + [""] + notes(rows)
 
 
@@ -403,10 +406,12 @@ def notes(rows):
             md.append("- rheo %s, where its time goes (log.txt): %s." % (r["scene"], parts))
     for r in rows:
         if "meets_10x_at_equal_error" in r:
-            md.append("- %s: rheo %.2fx faster than PySPH (loop wall; CPU time %.2fx), error %s PySPH's: "
-                      "10x at equal or smaller error %s." % (
-                          r["scene"], r["speedup_vs_pysph"], r["cpu_speedup_vs_pysph"],
-                          "<=" if r["error_le_pysph"] else ">", "met" if r["meets_10x_at_equal_error"] else "NOT met"))
+            sp = r["speedup_vs_pysph"]
+            md.append("- %s: rheo %s than PySPH (loop wall; PySPH / rheo = %.3g, CPU time %.3g), error %s "
+                      "PySPH's: 10x at equal or smaller error %s." % (
+                          r["scene"], ("%.2fx faster" % sp) if sp >= 1 else ("%.2fx slower" % (1 / sp)), sp,
+                          r["cpu_speedup_vs_pysph"], "<=" if r["error_le_pysph"] else ">",
+                          "met" if r["meets_10x_at_equal_error"] else "NOT met"))
     return md
 
 
@@ -426,7 +431,20 @@ def main():
                     help="before each timed run, wait up to S seconds for other processes to leave the cores")
     ap.add_argument("--json", metavar="FILE")
     ap.add_argument("--markdown", metavar="FILE")
+    ap.add_argument("--from-json", metavar="FILE", help="run nothing: redo the table and --markdown from a --json file")
     args = ap.parse_args()
+    if args.from_json:
+        with open(args.from_json) as f:
+            saved = json.load(f)
+        rows, failed = saved["rows"], saved.get("failed", [])
+        args.dam_tf = next((r["end_time"] for r in rows if r["scene"] == "dam_break"), 0.7)
+        print("\n".join(table(rows) + [""] + notes(rows)))
+        if args.markdown:
+            md = markdown(rows, args, saved["started"], saved["machine"], saved["argv"])
+            with open(args.markdown, "w") as f:
+                f.write("\n".join(md + ["- FAILED: " + m for m in failed]) + "\n")
+            print("wrote %s" % args.markdown)
+        return 0
     if not pysph_available():
         print("pysph_compare.py: PySPH cannot be imported by %s; install it with "
               "'apt-get install -y python3-pysph' (Debian) and run this script with /usr/bin/python3. "
@@ -458,7 +476,7 @@ def main():
         return 1
     add_ratios(rows)
     print("\n".join(table(rows) + [""] + notes(rows)))
-    md = markdown(rows, args, started)
+    md = markdown(rows, args, started, machine(), sys.argv[1:])
     if args.json:
         with open(args.json, "w") as f:
             json.dump(dict(machine=machine(), started=started, argv=sys.argv[1:], rows=rows, failed=failed), f,

@@ -12,9 +12,10 @@
 #    inviscid (PySPH's nu = 0), Monaghan artificial viscosity alpha = 0.1 on fluid and
 #    fluid-wall pairs, gravity 9.81.
 # End time 0.7 s (T = t sqrt(2 g / L) = 3.05, the end of the Koshizuka & Oka data), not PySPH's
-# tf = 2.5 s: PySPH 1.0b1's run (2 OpenMP threads) lost its step after the surge hit the right
-# wall (adaptive dt from 1.8e-4 s to 1e-5 s at t = 0.8-1.0 s) and died with a segmentation
-# fault at t = 1.01 s.
+# tf = 2.5 s: PySPH 1.0b1's run of that (2 OpenMP threads, once here) lost its step after the
+# surge hit the right wall (adaptive dt from 1.8e-4 s to 1e-5 s at t = 0.8-1.0 s) and died with
+# a segmentation fault at t = 1.01 s. This scene itself runs to 2.5 s (--set time.end_time=2.5;
+# 28387 steps).
 # Kernel: rheo's quintic spline with support 3 dx (PySPH: WendlandQuintic C2, support
 # 2h = 2.6 dx). Adaptive step, CFL 0.2 on hh = dx (PySPH: adaptive, CFL 0.3 on h = 1.3 dx).
 # Measured (t <= 0.15 s, kinetic energy against PySPH's): rheo's wendland_c4 at support 2.6 dx

@@ -6,9 +6,10 @@
 # Exact: velocity decays as exp(-8 pi^2 t / Re) (PySPH's exact_solution, b = -8 pi^2 / Re).
 # Kernel support 3 dx, as PySPH's quintic spline with h = dx (its default hdx = 1).
 # rheo's options (PySPH runs EDAC with a transport velocity and background pressure c0^2):
-#  - RK1 kernel with shifting: measured at 50 x 50, t = 0.5, the quintic and RK0 kernels lose
-#    35-70 % of the velocity to the tensile instability (with or without a background pressure),
-#    RK1 without shifting fails (density out of band at t = 0.18);
+#  - RK1 kernel with shifting: measured at 50 x 50, the quintic and RK0 kernels have an L1 speed
+#    error of 35-83 % already at t = 0.5 (tensile instability; with or without shifting, with or
+#    without a background pressure of 2 or 100), and RK1 without shifting fails (density out of
+#    band at t = 0.18);
 #  - fixed dt = 0.1 dx / (c0 + U), the CFL bound (11000 steps to t = 2; PySPH takes
 #    0.25 dx / (c0 + U), 4400 steps): larger steps let the velocity noise grow (L1 velocity
 #    error at t = 2, 25 x 25 with this diffusion: 9 % at 0.15 dx / (c0 + U), 218 % at 0.2; at
