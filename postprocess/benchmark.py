@@ -251,7 +251,8 @@ def section_pysph(args, result):
         return
     js = os.path.join(args.out, "pysph.json")
     md = os.path.join(args.out, "pysph.md")
-    cmd = [sys.executable, script, "--rheo", args.rheo, "--json", js, "--markdown", md]
+    cmd = [sys.executable, script, "--rheo", args.rheo, "--json", js, "--markdown", md,
+           "--out", os.path.join(args.out, "pysph")]
     if args.quick:
         cmd.append("--quick")
     proc = subprocess.run(cmd)

@@ -2,9 +2,9 @@
 # Sets everything up (Debian packages, build) and runs the default test suite:
 # unit, command-line, ParaView, validation and stability (short form) tests (about 6.5 minutes on 2 cores after
 # the build). The long stability forms (label stability_long) and checks that do
-# not pass yet (label validation_open) are left out: ctest -L validation_open.
+# not pass yet (label validation_open) and the PySPH side-by-side check (label benchmark) are left out: ctest -L validation_open.
 # Usage: scripts/test.sh [extra ctest arguments]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
-ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long' "$@"
+ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark' "$@"
