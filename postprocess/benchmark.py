@@ -87,7 +87,8 @@ def run(rheo, scene, outdir, threads):
         m = re.match(r"(\S.*?)\s+([0-9.]+)\s+([0-9.]+)%$", line)
         if m:
             stages[m.group(1)] = float(m.group(2))
-            staged += float(m.group(2))
+            if m.group(1) != "setup":  # the first neighbour build and forces, before step 1
+                staged += float(m.group(2))
     res["stages"] = stages
     res["step_seconds"] = staged
     m = re.search(r"(\d+) steps, (\d+) particle-steps", table)

@@ -227,12 +227,16 @@ void Simulation::choose_dt() {
 }
 
 void Simulation::setup() {
+  const double start = omp_get_wtime();
   rebuild_neighbors(true);
   for (auto& e : effects_) e->initialize(st_);
   compute_forces();
   choose_dt();
   check_health();
   last_good_.assign_owned(st_.p);
+  // The stage table is for the steps; the first build and forces are one "setup" entry.
+  timers_ = StageTimers{};
+  timers_.add("setup", omp_get_wtime() - start);
 }
 
 void Simulation::step() {
