@@ -206,18 +206,9 @@ def rheo_run(rheo, scene, outdir, threads, sets, wait):
 
 
 def rheo_frames(outdir):
-    """[(t, positions (n, 3), point arrays)] of particles.pvd."""
-    pvd = open(os.path.join(outdir, "particles.pvd")).read()
-    out = []
-    for t, f in re.findall(r'timestep="([^"]+)" group="" part="0" file="([^"]+)"', pvd):
-        r = vtkXMLUnstructuredGridReader()
-        r.SetFileName(os.path.join(outdir, f))
-        r.Update()
-        g = r.GetOutput()
-        pd = g.GetPointData()
-        data = {pd.GetArrayName(k): vtk_to_numpy(pd.GetArray(k)) for k in range(pd.GetNumberOfArrays())}
-        out.append((float(t), vtk_to_numpy(g.GetPoints().GetData()), data))
-    return out
+    """[(t, positions (n, 3), point arrays)] of particles.pvd (the study's reader)."""
+    from accuracy_cost import frames
+    return frames(outdir)
 
 
 # ---- errors ------------------------------------------------------------------------------------

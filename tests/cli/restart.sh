@@ -37,7 +37,10 @@ wait_for_checkpoint() {  # wait_for_checkpoint DIR PID
 
 for scene in dam_break taylor_green melt; do
   echo "== $scene"
-  opts=(--set time.steps=400 --set output.every_steps=40 --set output.checkpoint.every_time=-1
+  # Long enough that the run is still going 0.3 s after its first checkpoint (at 0.3 s wall):
+  # on 2 threads here the dam break runs about 800 steps/s and Taylor-Green about 450.
+  case $scene in dam_break) steps=3000 ;; taylor_green) steps=1200 ;; *) steps=400 ;; esac
+  opts=(--set time.steps=$steps --set output.every_steps=$((steps / 10)) --set output.checkpoint.every_time=-1
         --set output.checkpoint.every_wall=0.3 --threads 2 -q)
   "$rheo" run "$configs/$scene.yaml" -o "$scene.ref" "${opts[@]}" || fail "$scene reference run"
 
