@@ -7,47 +7,6 @@
 
 namespace rheo {
 
-int rk_basis_size(int order, int dim) {
-  if (order <= 0) return 1;
-  if (order == 1) return 1 + dim;
-  return 1 + dim + dim * (dim + 1) / 2;
-}
-
-void rk_basis(int order, int dim, const Vec& xi, double* H) {
-  H[0] = 1.0;
-  if (order < 1) return;
-  for (int a = 0; a < dim; ++a) H[1 + a] = xi[a];
-  if (order < 2) return;
-  int k = 1 + dim;
-  for (int a = 0; a < dim; ++a)
-    for (int b = a; b < dim; ++b) H[k++] = xi[a] * xi[b];
-}
-
-Vec KernelGradient::corrected(std::size_t i, const Vec& xij, double r, double dw) const {
-  const auto& c = (*coeffs_)[i].c;
-  const int dim = k_.dim();
-  if (order_ == 0) {
-    // Gradient of the Shepard kernel W/S: (grad W_ij - W_ij Gamma_i / S_i) / S_i.
-    const double inv_s = c(0, 0);
-    const double w = k_.W(r);
-    Vec g = (dw / r) * xij;
-    for (int a = 0; a < dim; ++a) g[a] = (g[a] - w * inv_s * c(1 + a, 1)) * inv_s;
-    return g;
-  }
-  const double inv_h = 1.0 / k_.support();
-  double H[10];
-  rk_basis(order_, dim, xij * inv_h, H);
-  const int nb = rk_basis_size(order_, dim);
-  const double w = k_.W(r);
-  Vec g = Vec::Zero();
-  for (int a = 0; a < dim; ++a) {
-    double s = 0.0;
-    for (int col = 0; col < nb; ++col) s += c(1 + a, col) * H[col];
-    g[a] = -w * s * inv_h;
-  }
-  return g;
-}
-
 namespace {
 
 // One particle's coefficients with compile-time dimension D and basis size NB (order >= 1).
@@ -66,14 +25,7 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
     const std::uint32_t j = nbr[q];
     const V xij = xi - head<D>(p.x[j]);
     const double w = volume[j] * k.W(xij.norm());
-    const V z = xij * inv_h;
-    H[0] = 1.0;
-    for (int a = 0; a < D; ++a) H[1 + a] = z[a];
-    if constexpr (NB > 1 + D) {
-      int n = 1 + D;
-      for (int a = 0; a < D; ++a)
-        for (int b = a; b < D; ++b) H[n++] = z[a] * z[b];
-    }
+    rk_basis<D>(NB > 1 + D ? 2 : 1, V(xij * inv_h), H);
     for (int a = 0; a < NB; ++a)
       for (int b = a; b < NB; ++b) m(a, b) += w * H[a] * H[b];
   }

@@ -14,10 +14,19 @@
 
 namespace rheo {
 
-// Number of basis functions for a given order and dimension: 1, 1+d, 1+d+d(d+1)/2.
-int rk_basis_size(int order, int dim);
-// Fills H with the basis at scaled offset xi (first n entries used).
-void rk_basis(int order, int dim, const Vec& xi, double* H);
+// Fills H with the basis (1, xi, xi xi^T upper triangle) of the given order at the scaled offset
+// xi and returns its size: 1, 1+D, 1+D+D(D+1)/2.
+template <int D>
+int rk_basis(int order, const VecD<D>& xi, double* H) {
+  H[0] = 1.0;
+  if (order < 1) return 1;
+  for (int a = 0; a < D; ++a) H[1 + a] = xi[a];
+  int n = 1 + D;
+  if (order < 2) return n;
+  for (int a = 0; a < D; ++a)
+    for (int b = a; b < D; ++b) H[n++] = xi[a] * xi[b];
+  return n;
+}
 
 class KernelGradient {
  public:
@@ -25,13 +34,17 @@ class KernelGradient {
                  const std::vector<std::uint8_t>* fallback)
       : k_(k), order_(coeffs ? order : -1), coeffs_(coeffs), fallback_(fallback) {}
 
-  // Gradient of W_ij with respect to x_i, for x_ij = x_i - x_j and r = |x_ij| > 0.
+  // Gradient of W_ij with respect to x_i, for x_ij = x_i - x_j and r = |x_ij| > 0 (the
+  // 3-component form of at<D>, for code outside the hot loops).
   Vec operator()(std::size_t i, const Vec& xij, double r) const {
-    const double dw = k_.dWdr(r);
-    if (order_ < 0 || (*fallback_)[i]) return (dw / r) * xij;
-    return corrected(i, xij, r, dw);
+    Vec g;
+    dispatch_dim(k_.dim(), [&](auto d) {
+      constexpr int D = decltype(d)::value;
+      g = widen<D>(at<D>(i, head<D>(xij), r));
+    });
+    return g;
   }
-  // The same on D-component vectors (solver/dim.hpp), for the dimension-specialised loops.
+  // On D-component vectors (solver/dim.hpp), for the dimension-specialised loops.
   template <int D>
   VecD<D> at(std::size_t i, const VecD<D>& xij, double r) const {
     if (order_ < 0 || (*fallback_)[i]) return (k_.dWdr(r) / r) * xij;
@@ -41,7 +54,6 @@ class KernelGradient {
   Vec plain(const Vec& xij, double r) const { return (k_.dWdr(r) / r) * xij; }
 
  private:
-  Vec corrected(std::size_t i, const Vec& xij, double r, double dw) const;
   template <int D>
   VecD<D> corrected(std::size_t i, const VecD<D>& xij, double r, double dw) const {
     const auto& c = (*coeffs_)[i].c;
@@ -54,14 +66,8 @@ class KernelGradient {
       return g;
     }
     const double inv_h = 1.0 / k_.support();
-    const VecD<D> xi = xij * inv_h;
     double H[10];
-    H[0] = 1.0;
-    for (int a = 0; a < D; ++a) H[1 + a] = xi[a];
-    int nb = 1 + D;
-    if (order_ >= 2)
-      for (int a = 0; a < D; ++a)
-        for (int b = a; b < D; ++b) H[nb++] = xi[a] * xi[b];
+    const int nb = rk_basis<D>(order_, xij * inv_h, H);
     const double w = k_.W(r);
     VecD<D> g;
     for (int a = 0; a < D; ++a) {

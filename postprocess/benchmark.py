@@ -29,6 +29,8 @@ import statistics
 import subprocess
 import sys
 
+from rheo_log import cpu_model, stage_rows
+
 try:
     import yaml
 except ImportError as e:  # pragma: no cover
@@ -83,12 +85,10 @@ def run(rheo, scene, outdir, threads):
     table = log[log.rindex("\nstage "):]
     staged = 0.0
     stages = {}
-    for line in table.splitlines()[1:]:
-        m = re.match(r"(\S.*?)\s+([0-9.]+)\s+([0-9.]+)%$", line)
-        if m:
-            stages[m.group(1)] = float(m.group(2))
-            if m.group(1) != "setup":  # the first neighbour build and forces, before step 1
-                staged += float(m.group(2))
+    for name, seconds in stage_rows(table.splitlines()[1:]):
+        stages[name] = seconds
+        if name != "setup":  # the first neighbour build and forces, before step 1
+            staged += seconds
     res["stages"] = stages
     res["step_seconds"] = staged
     m = re.search(r"(\d+) steps, (\d+) particle-steps", table)
@@ -268,11 +268,8 @@ def section_pysph(args, result):
 # ---- report --------------------------------------------------------------------------------------
 def machine():
     info = {"python": platform.python_version(), "kernel": platform.release()}
+    info["cpu"] = cpu_model()
     try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                info["cpu"] = line.split(":", 1)[1].strip()
-                break
         info["cores"] = os.cpu_count()
         for line in open("/proc/meminfo"):
             if line.startswith("MemTotal"):

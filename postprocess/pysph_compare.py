@@ -46,13 +46,14 @@ import subprocess
 import sys
 import time
 
+from rheo_log import cpu_model, stage_rows
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
 try:
     import numpy as np
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    import vtkmodules.vtkIOXML  # noqa: F401  (rheo's frames are read with it, accuracy_cost.frames)
 except ImportError as e:  # pragma: no cover
     print("pysph_compare.py needs numpy and vtk (Debian: python3-numpy python3-vtk9): %s" % e)
     sys.exit(77)
@@ -190,17 +191,16 @@ def rheo_run(rheo, scene, outdir, threads, sets, wait):
     code, wall, cpu, busy = run_timed(cmd, outdir + ".stdout.txt", None, wait)
     if code != 0:
         raise RuntimeError("rheo failed on %s (exit %d), see %s/log.txt" % (scene, code, outdir))
-    loop, steps, stages = float("nan"), 0, []
-    for line in open(os.path.join(outdir, "log.txt")):
+    loop, steps = float("nan"), 0
+    lines = open(os.path.join(outdir, "log.txt")).read().splitlines()
+    stages = stage_rows(lines)
+    for line in lines:
         m = re.match(r"total \(wall\)\s+([0-9.]+)", line)
         if m:
             loop = float(m.group(1))
         m = re.match(r"(\d+) steps, (\d+) particle-steps", line)
         if m:
             steps = int(m.group(1))
-        m = re.match(r"(\S[\w ]*?)\s+([0-9.]+)\s+([0-9.]+)%$", line.strip())
-        if m:
-            stages.append((m.group(1), float(m.group(2))))
     return dict(loop_wall_s=loop, process_wall_s=wall, cpu_s=cpu, other_cores_before=busy["before"],
                 other_cores_during=busy["during"], steps=steps, stages=stages)
 
@@ -320,14 +320,7 @@ def pysph_version():
 
 # ---- report ------------------------------------------------------------------------------------
 def machine():
-    cpu = platform.processor() or "?"
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
+    cpu = cpu_model(platform.processor() or "?")
     return "%s, %s, %d cores" % (platform.node(), cpu, os.cpu_count() or 0)
 
 
