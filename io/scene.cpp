@@ -391,7 +391,6 @@ void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& 
     fx.names.push_back(name);
     if (name == "continuity") {
       fx.continuity = true;
-      fx.fluid.continuity = true;
       fx.fluid.diffusion = r.number("diffusion", 0.1 * sc.support_radius / 3.0 * -1.0);
       if (fx.fluid.diffusion < 0.0) o["diffusion"] = "0.1 h c / 3 per material";
       r.require(!r.has("diffusion") || fx.fluid.diffusion >= 0.0, "diffusion", "expected >= 0");
@@ -399,6 +398,9 @@ void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& 
       fx.fluid.antuono = form != "fluctuation";
       r.require(!(form == "fluctuation" && sc.rk_order >= 1), "form",
                 "RK1/RK2 kernels use the antuono form");
+      const std::string update = r.choice("update", {"leapfrog", "split"}, "leapfrog");
+      fx.continuity_split = update == "split";
+      fx.fluid.continuity = fx.continuity_split;
     } else if (name == "summation") {
       fx.summation = true;
       fx.summation_settings.same_mass = r.boolean("same_mass", false);

@@ -64,6 +64,7 @@ struct BodySpec {
 struct EffectsSpec {
   std::vector<std::string> names;  // as listed, for logs
   bool continuity = false, summation = false, pressure = false, viscosity = false;
+  bool continuity_split = false;  // effects.continuity.update: split (MODEL.md section 10 as written)
   bool artificial_viscosity = false, walls = false, surface = false, shifting = false;
   SummationSettings summation_settings;
   FluidForceSettings fluid;

@@ -120,7 +120,7 @@ struct FluidForceSettings {
   bool av_reconstruct = true;          // RHEO: velocity difference reconstructed to the midpoint
   bool av_walls = false;               // also on fluid-solid pairs (wall friction, as in
                                        // dynamic-boundary WCSPH codes)
-  bool continuity = false;             // drho/dt = -rho div v + D
+  bool continuity = false;             // drho/dt = -rho div v + D in this pass (update: split)
   double diffusion = -1.0;             // xi; < 0: delta-SPH default 0.1 h c / 3
   bool antuono = true;                 // diffusion with the linear part of rho removed
   bool walls = false;                  // ghost velocity for fluid-solid pairs
@@ -129,7 +129,7 @@ class FluidForces final : public Effect {
  public:
   explicit FluidForces(FluidForceSettings s) : s_(s) {}
   std::string name() const override { return "fluid_forces"; }
-  unsigned stages() const override { return kForce; }
+  unsigned stages() const override { return kForce | (s_.continuity ? kDensityRate : 0u); }
   void allocate(Particles& p) const override {
     if (s_.continuity) p.allocate(Field::density);
   }
@@ -140,6 +140,33 @@ class FluidForces final : public Effect {
   template <int D>
   void force(State& st);
   FluidForceSettings s_;
+  std::vector<double> volume_;  // scratch: m/rho of every particle
+};
+
+// ---- continuity at the drift -------------------------------------------------------------
+// drho/dt = -rho div v + D after the first half kick, at x^n with v^{n+1/2}, and rho advanced
+// the whole step there: rho^{n+1} = rho^n + dt drho, so the forces at x^{n+1} see the density
+// that the velocity they kick produced (a leapfrog in rho and v). The split of MODEL.md
+// section 10 (rho += dt/2 drho before and after the forces, drho from the force pass) lets the
+// pressure lag one step behind the velocity; for an acoustic mode of frequency w that update
+// is forward Euler, growing by sqrt(1 + (w dt)^2) a step unless diffusion damps it, which is
+// what held the Taylor-Green vortex to dt = 0.1 dx / c (docs/performance.md).
+struct ContinuitySettings {
+  double diffusion = -1.0;  // xi; < 0: delta-SPH default 0.1 h c / 3
+  bool antuono = true;
+};
+class Continuity final : public Effect {
+ public:
+  explicit Continuity(ContinuitySettings s) : s_(s) {}
+  std::string name() const override { return "continuity"; }
+  unsigned stages() const override { return kPreDrift; }
+  void allocate(Particles& p) const override { p.allocate(Field::density); }
+  void pre_drift(State& st) override;
+
+ private:
+  template <int D>
+  void advance(State& st);
+  ContinuitySettings s_;
   std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 

@@ -13,6 +13,46 @@
 
 namespace rheo {
 
+namespace {
+// drho/dt = -rho div v + D of particle i, summed pair by pair (MODEL.md section 3); the one
+// formula of the fused force pass (update: split) and of the drift pass (update: leapfrog).
+template <int D>
+class ContinuityRate {
+ public:
+  using V = VecD<D>;
+  ContinuityRate(const Particles& p, std::size_t i, double xi, bool antuono)
+      : xi_(xi), antuono_(antuono), grho_i_(antuono ? head<D>(p.grad_rho[i]) : V::Zero()) {}
+
+  void add(const State& st, std::size_t i, std::uint32_t j, const V& xij, double r, const V& g,
+           double Vj, const V& v_i, const V& v_j) {
+    const Particles& p = st.p;
+    div_v_ += Vj * (v_j - v_i).dot(g);
+    // Diffusion only between particles of one material: across an interface between two
+    // fluids the density jumps by the ratio of their rest densities, and diffusing that
+    // jump (a density ratio of 100 in configs/stability/density_ratio_100.yaml) drives
+    // the light particles' density up by tens of rho0 within a step or two (Fourtakas,
+    // Stansby, Rogers & Lind 2020 restrict it to each phase the same way).
+    if (xi_ <= 0.0 || p.phase[j] != Phase::fluid || p.material[j] != p.material[i]) return;
+    if (antuono_) {
+      // Antuono et al. 2021 form with the linear part of rho removed.
+      const double psi = (p.rho[j] - p.rho[i]) + 0.5 * (grho_i_ + head<D>(p.grad_rho[j])).dot(xij);
+      diffusion_ += 2.0 * xi_ * psi * (-xij.dot(g) / (r * r)) * Vj;
+    } else {
+      // Diffuse the fluctuation about rest density (MODEL.md section 3).
+      const double fluct = (p.rho[j] - st.rho0(j)) - (p.rho[i] - st.rho0(i));
+      diffusion_ -= 2.0 * xi_ * Vj * fluct * st.kernel.dWdr(r) / r;
+    }
+  }
+  double rate(double rho_i) const { return -rho_i * div_v_ + diffusion_; }
+
+ private:
+  double xi_;
+  bool antuono_;
+  V grho_i_;
+  double div_v_ = 0.0, diffusion_ = 0.0;
+};
+}  // namespace
+
 // ---- density summation -----------------------------------------------------------------
 void DensitySummation::pre_force(State& st) {
   Particles& p = st.p;
@@ -199,12 +239,11 @@ void FluidForces::force(State& st) {
     const Material& mi = mats[static_cast<std::size_t>(p.material[i])];
     const double Vi = vol[i];
     const double rho_i = p.rho.empty() ? mi.rho0 : p.rho[i];
-    const double xi_diff = s_.diffusion >= 0.0 ? s_.diffusion : 0.1 * h * mi.c / 3.0;
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
     const MatD<D> gv_i = av ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
-    const V grho_i = antuono ? head<D>(p.grad_rho[i]) : V::Zero();
+    ContinuityRate<D> rate(p, i, s_.diffusion >= 0.0 ? s_.diffusion : 0.1 * h * mi.c / 3.0,
+                           continuity && antuono);
     V F = V::Zero();
-    double div_v = 0.0, D_rho = 0.0;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
       const bool fluid_j = p.phase[j] == Phase::fluid;
@@ -240,29 +279,44 @@ void FluidForces::force(State& st) {
         }
         F += formula::morris_factor<V>(eta, Vi, Vj, xij, g, r) * (vi - vj);
       }
-      if (continuity && fluid_i) {
-        div_v += Vj * (v_j - v_i).dot(g);
-        // Diffusion only between particles of one material: across an interface between two
-        // fluids the density jumps by the ratio of their rest densities, and diffusing that
-        // jump (a density ratio of 100 in configs/stability/density_ratio_100.yaml) drives
-        // the light particles' density up by tens of rho0 within a step or two (Fourtakas,
-        // Stansby, Rogers & Lind 2020 restrict it to each phase the same way).
-        if (fluid_j && xi_diff > 0.0 && p.material[j] == p.material[i]) {
-          if (antuono) {
-            // Antuono et al. 2021 form with the linear part of rho removed.
-            const double psi = (p.rho[j] - p.rho[i]) + 0.5 * (grho_i + head<D>(p.grad_rho[j])).dot(xij);
-            D_rho += 2.0 * xi_diff * psi * (-xij.dot(g) / (r * r)) * Vj;
-          } else {
-            // Diffuse the fluctuation about rest density (MODEL.md section 3).
-            const double fluct = (p.rho[j] - st.rho0(j)) - (p.rho[i] - mi.rho0);
-            D_rho -= 2.0 * xi_diff * Vj * fluct * st.kernel.dWdr(r) / r;
-          }
-        }
-      }
+      if (continuity && fluid_i) rate.add(st, i, j, xij, r, g, Vj, v_i, v_j);
     }
     p.a[i] += widen<D>(F) / p.m[i];
-    if (continuity && fluid_i) p.drho[i] = -rho_i * div_v + D_rho;
+    if (continuity && fluid_i) p.drho[i] = rate.rate(rho_i);
   });
+}
+
+// ---- continuity at the drift ---------------------------------------------------------------
+void Continuity::pre_drift(State& st) {
+  dispatch_dim(st.dim(), [&](auto d) { advance<decltype(d)::value>(st); });
+}
+
+template <int D>
+void Continuity::advance(State& st) {
+  using V = VecD<D>;
+  Particles& p = st.p;
+  const auto grad = st.gradient();
+  const double h = st.kernel.support();
+  const double dt = st.dt;
+  const bool antuono = (s_.antuono || st.rk_order >= 1) && !p.grad_rho.empty();
+  std::vector<double>& vol = volume_;
+  st.volumes(vol);
+  // Two passes: every rate from the densities at x^n, then every density advanced.
+  for_each_owned(p, [&](std::size_t i) {
+    p.drho[i] = 0.0;
+    if (p.motion[i] != Motion::free || p.phase[i] != Phase::fluid) return;
+    const Material& mi = st.materials[static_cast<std::size_t>(p.material[i])];
+    ContinuityRate<D> rate(p, i, s_.diffusion >= 0.0 ? s_.diffusion : 0.1 * h * mi.c / 3.0, antuono);
+    const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+      const std::uint32_t j = st.neighbors[q];
+      const V xij = xi - head<D>(p.x[j]);
+      const double r = xij.norm();
+      rate.add(st, i, j, xij, r, grad.template at<D>(i, xij, r), vol[j], v_i, head<D>(p.v[j]));
+    }
+    p.drho[i] = rate.rate(p.rho[i]);
+  });
+  for_each_owned(p, [&](std::size_t i) { p.rho[i] += dt * p.drho[i]; });
 }
 
 }  // namespace rheo

@@ -15,6 +15,10 @@ enum Stage : unsigned {
   kPostDrift = 1u << 1,  // after x += dt v (shifting moves particles)
   kPreForce = 1u << 2,   // derived fields at x^{n+1}: density, P, walls, gradients, surface
   kForce = 1u << 3,      // accelerations and rates
+  // Not a stage but a promise: this effect's force stage fills p.drho, and the kicks integrate
+  // it, rho += dt/2 drho before and after the forces (MODEL.md section 10 as written). An
+  // effect that advances rho itself (Continuity, at the drift) does not set it.
+  kDensityRate = 1u << 4,
 };
 
 struct DtBound {

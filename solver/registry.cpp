@@ -61,7 +61,11 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& sc, const std::ve
   bool power_law = false;
   for (const auto& m : sc.materials) power_law = power_law || m.viscosity.type == ViscosityType::power_law;
   const bool need_grad_v = fx.artificial_viscosity || (fx.viscosity && power_law);
-  const bool need_grad_rho = fx.continuity && (sc.rk_order >= 1 || fx.fluid.antuono);
+  // The density gradient of the diffusion: at x^{n+1} for the next rates. With the leapfrog
+  // continuity and shifting, shifting's own gradient pass at x^n (it runs first at the drift)
+  // gives it, so no pass here.
+  const bool need_grad_rho = fx.continuity && (sc.rk_order >= 1 || fx.fluid.antuono) &&
+                             (fx.continuity_split || !fx.shifting);
   if (need_grad_v || need_grad_rho)
     e.push_back(std::make_unique<Gradients>(need_grad_v, need_grad_rho, true));
 #if RHEO_WITH_THERMAL_SOLIDS
@@ -81,6 +85,9 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& sc, const std::ve
   if (fx.heating) e.push_back(std::make_unique<Heating>(fx.heating_rate, fx.heating_materials, fx.heating_surface_only));
 #endif
   if (fx.shifting) e.push_back(std::make_unique<Shifting>());
+  // Continuity joins the drift after shifting, whose gradient pass it reads.
+  if (fx.continuity && !fx.continuity_split)
+    e.push_back(std::make_unique<Continuity>(ContinuitySettings{fx.fluid.diffusion, fx.fluid.antuono}));
 #if RHEO_WITH_THERMAL_SOLIDS
   // Phase after shifting: both join the post-drift stage, phase comes last (MODEL.md step 4).
   if (fx.phase_change) e.push_back(std::make_unique<PhaseChange>(fx.phase_band));

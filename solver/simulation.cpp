@@ -52,6 +52,7 @@ Simulation::Simulation(State state, std::vector<std::unique_ptr<Effect>> effects
     if (e->stages() & kPreForce) pre_force_.push_back(e.get());
     if (e->stages() & kForce) force_.push_back(e.get());
     needs_neighbors_ = needs_neighbors_ || e->needs_neighbors();
+    density_in_kicks_ = density_in_kicks_ || (e->stages() & kDensityRate);
   }
   max_speed_ = numerics_.max_speed;
   if (max_speed_ < 0.0) {
@@ -242,7 +243,7 @@ void Simulation::setup() {
 void Simulation::step() {
   Particles& p = st_.p;
   const double dt = st_.dt;
-  const bool density = !p.drho.empty();
+  const bool density = density_in_kicks_ && !p.drho.empty();
   const bool thermal = !p.de.empty();
   {
     ScopedTimer t(timers_, "integrate");

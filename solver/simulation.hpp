@@ -109,6 +109,7 @@ class Simulation {
   TimeSettings time_;
   NumericsSettings numerics_;
   bool needs_neighbors_ = false;
+  bool density_in_kicks_ = false;  // an effect declares kDensityRate
   int builds_ = 0;
   std::vector<Vec> x_at_build_;  // owned positions at the last neighbour build
   double max_speed_ = 0.0;
