@@ -407,7 +407,7 @@ void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& 
     } else if (name == "pressure") {
       fx.pressure = true;
       fx.fluid.pressure = true;
-      fx.cfl = r.number("cfl", 0.1);
+      fx.cfl = r.number("cfl", 0.25);
       r.require(fx.cfl > 0.0 && fx.cfl <= 1.0, "cfl", "expected 0 < cfl <= 1");
     } else if (name == "viscosity") {
       fx.viscosity = true;

@@ -69,7 +69,7 @@ struct EffectsSpec {
   SummationSettings summation_settings;
   FluidForceSettings fluid;
   SurfaceSettings surface_settings;
-  double cfl = 0.1;
+  double cfl = 0.25;
   double c_visc = 0.125;
   bool wall_no_tension = true;
   std::vector<BodyForceSettings> body_forces;

@@ -55,7 +55,7 @@ class Pressure final : public Effect {
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
   void diagnostics(const State& st, Diagnostics& d) const override;
 
-  double cfl = 0.1;  // Courant number c dt / hh; 0.25 let the SI dam break blow up at t = 0.04 s
+  double cfl = 0.25;  // Courant number (c + v) dt / hh
 };
 
 // ---- gradients ---------------------------------------------------------------------------

@@ -268,7 +268,7 @@ def taylor_green(args, out):
     sets = ["time.end_time=%r" % tf, "output.every_time=%r" % tf]
     if nx != 50:
         sets += ["bodies.0.lattice.spacing=%r" % (1.0 / nx), "kernel.support_radius=%r" % (3.0 / nx),
-                 "time.dt=%r" % (0.1 / ((C0 + U) * nx)), "effects.continuity.diffusion=%r" % (9.0 / nx)]
+                 "time.dt=%r" % (0.4 / ((C0 + U) * nx)), "effects.continuity.diffusion=%r" % (9.0 / nx)]
     rd = os.path.join(out, "rheo_taylor_green")
     res = rheo_run(args.rheo, scene, rd, th, sets, args.wait_quiet)
     t, x, d = rheo_frames(rd)[-1]

@@ -17,10 +17,13 @@
 # a segmentation fault at t = 1.01 s. This scene itself runs to 2.5 s (--set time.end_time=2.5;
 # 28387 steps).
 # Kernel: rheo's quintic spline with support 3 dx (PySPH: WendlandQuintic C2, support
-# 2h = 2.6 dx). Adaptive step, CFL 0.2 on hh = dx (PySPH: adaptive, CFL 0.3 on h = 1.3 dx).
-# Measured (t <= 0.15 s, kinetic energy against PySPH's): rheo's wendland_c4 at support 2.6 dx
-# or 3 dx is unstable from CFL 0.15 up, the quintic from CFL 0.25 up; quintic at 0.2 matches
-# PySPH's kinetic energy within 1 %.
+# 2h = 2.6 dx). Adaptive step, CFL 0.4 on hh = dx (PySPH: adaptive, CFL 0.3 on h = 1.3 dx,
+# 0.39 on dx). Worst front error against Koshizuka & Oka to T = 2.5 (1 thread; postprocess/
+# pysph_compare.py's measure): CFL 0.2 5.05 % (7838 steps to 0.7 s), 0.3 5.02 % (5190), 0.4
+# 5.02 % (3893), 0.5 5.02 % (3500, the force bound active part of the time). With the split
+# density update of MODEL.md section 10 (continuity.update: split) CFL 0.3 gives 25.6 %, and
+# before the leapfrog update the quintic was unstable from CFL 0.25 (kinetic energy against
+# PySPH's, t <= 0.15 s).
 # Only PySPH's default dx = 0.03 is mirrored: the example computes its particle mass and h
 # from the module's dx, so its --dx option changes the lattice but not m and h.
 title: Dam break, PySPH dam_break_2d geometry (benchmark)
@@ -60,7 +63,7 @@ bodies:
     lattice: {type: square, spacing: 0.03, offset: 0.5, origin: [-0.12, -0.12]}
 effects:
   continuity: {}
-  pressure: {cfl: 0.2}
+  pressure: {cfl: 0.4}
   artificial_viscosity: {coefficient: 0.1, reconstruct: false, walls: true}
   walls: {}
   gravity: {acceleration: [0, -9.81]}

@@ -10,14 +10,15 @@
 #    error of 35-83 % already at t = 0.5 (tensile instability; with or without shifting, with or
 #    without a background pressure of 2 or 100), and RK1 without shifting fails (density out of
 #    band at t = 0.18);
-#  - fixed dt = 0.1 dx / (c0 + U), the CFL bound (11000 steps to t = 2; PySPH takes
-#    0.25 dx / (c0 + U), 4400 steps): larger steps let the velocity noise grow (L1 velocity
-#    error at t = 2, 25 x 25 with this diffusion: 9 % at 0.15 dx / (c0 + U), 218 % at 0.2; at
-#    50 x 50, default diffusion, 0.165 dx / (c0 + U): 5.8 % already at t = 0.5);
+#  - fixed dt = 0.4 dx / (c0 + U) (2750 steps to t = 2; PySPH takes 0.25 dx / (c0 + U), 4400
+#    steps), with the leapfrog density update (effects.continuity.update, the default). Measured
+#    here, L1 speed error at t = 2 (1 thread): 0.1 dx/(c0+U) 1.51 %, 0.25 0.91 %, 0.4 0.66 %,
+#    0.5 0.79 %, 0.6 fails at step 150 (density 0.49 rho0). The split update of MODEL.md section
+#    10 needs 0.1 (1.08 %) and blows up at 0.25 (ARCHITECTURE.md says why);
 #  - density diffusion xi = 0.3 h c0 (0.18; the reference scene's 0.3 with h = 3, c = 1 scaled):
 #    with the default 0.1 h c0 / 3 the velocity noise grows from t = 1.2 (L1 error 29 % at t = 2).
 # Another resolution N: --set bodies.0.lattice.spacing=1/N --set kernel.support_radius=3/N
-#   --set time.dt=0.1/(11 N) --set effects.continuity.diffusion=9/N
+#   --set time.dt=0.4/(11 N) --set effects.continuity.diffusion=9/N
 #   (postprocess/pysph_compare.py --nx N does this).
 title: Taylor-Green vortex, Re = 100, PySPH example units (benchmark)
 dimension: 2
@@ -47,7 +48,7 @@ effects:
   viscosity: {}
   shifting: {}
 time:
-  dt: 1.8181818181818e-4        # 0.1 dx / (c0 + U), 11000 steps
+  dt: 7.2727272727273e-4        # 0.4 dx / (c0 + U), 2750 steps
   end_time: 2.0
 output:
   every_time: 2.0               # frames at t = 0 and t = 2

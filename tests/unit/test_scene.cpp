@@ -60,7 +60,7 @@ TEST(Scene, MinimalSceneReadsWithDefaults) {
   EXPECT_FALSE(sc.effects.viscosity);
   // Defaults are written into the resolved scene.
   EXPECT_EQ(sc.resolved["materials"]["water"]["eos"]["type"].as<std::string>(), "linear");
-  EXPECT_EQ(sc.resolved["effects"]["pressure"]["cfl"].as<double>(), 0.1);
+  EXPECT_EQ(sc.resolved["effects"]["pressure"]["cfl"].as<double>(), 0.25);
   EXPECT_EQ(sc.resolved["output"]["thermo_every"].as<int>(), 10);
 }
 

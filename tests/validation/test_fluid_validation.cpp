@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
+#include <sstream>
 
 #include "tests/test_util.hpp"
 
@@ -149,6 +151,62 @@ TEST(Validation, TaylorGreenDecayRate) {
               exact, 100 * (rate / exact - 1), t.back());
   EXPECT_LT(std::abs(rate / exact - 1.0), 0.03);
   EXPECT_EQ(sim->state().p.n_local, 1600u);
+}
+
+
+// The density update decides the largest stable step (ARCHITECTURE.md, "Why the density is
+// advanced at the drift"). configs/bench/pysph_taylor_green.yaml at 25 x 25 (Re = 100) to t = 2
+// at dt = 0.4 dx / (c0 + U), four times the reference's Courant number: the leapfrog update
+// keeps the L1 speed error (PySPH's measure) at 1.85 % (measured; 2.44 % at 0.1 dx / (c0 + U)),
+// the split update of MODEL.md section 10 fails at t ~ 0.5 with the same step.
+double taylor_green_l1(const Simulation& s) {
+  const Particles& p = s.state().p;
+  const double f = std::exp(-8.0 * M_PI * M_PI * s.state().time / 100.0);
+  double err = 0.0, norm = 0.0;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const double x = 2.0 * M_PI * p.x[i].x(), y = 2.0 * M_PI * p.x[i].y();
+    const double exact = f * std::hypot(std::cos(x) * std::sin(y), std::sin(x) * std::cos(y));
+    err += std::abs(p.v[i].head<2>().norm() - exact);
+    norm += exact;
+  }
+  return err / norm;
+}
+
+std::string exact(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+Scene taylor_green_large_step(const std::string& update) {
+  const double nx = 25;
+  return load_scene(test::config("bench/pysph_taylor_green.yaml"),
+                    {"bodies.0.lattice.spacing=" + exact(1.0 / nx),
+                     "kernel.support_radius=" + exact(3.0 / nx),
+                     "effects.continuity.diffusion=" + exact(9.0 / nx),
+                     "time.dt=" + exact(0.4 / (11.0 * nx)),
+                     "effects.continuity.update=" + update});
+}
+
+TEST(Validation, TaylorGreenLeapfrogDensityAtFourTimesTheStep) {
+  auto sim = test::run(taylor_green_large_step("leapfrog"));
+  const double l1 = taylor_green_l1(*sim);
+  std::printf("taylor-green 25 x 25, dt = 0.4 dx/(c0+U), leapfrog density: L1 speed error at t = %g: %.2f %%\n",
+              sim->state().time, 100 * l1);
+  EXPECT_NEAR(sim->state().time, 2.0, 1e-9);
+  EXPECT_LT(l1, 0.025);
+  // The split update at the same step: the pressure lags the velocity and the run fails.
+  bool failed = false;
+  double t_fail = 0.0;
+  try {
+    auto split = test::run(taylor_green_large_step("split"), [&](Simulation& s) { t_fail = s.state().time; });
+    std::printf("split density: L1 speed error at t = 2: %.2f %%\n", 100 * taylor_green_l1(*split));
+    failed = taylor_green_l1(*split) > 0.2;
+  } catch (const NumericalFailure& e) {
+    std::printf("split density: failed after t = %g: %s\n", t_fail, e.what());
+    failed = true;
+  }
+  EXPECT_TRUE(failed);
 }
 
 }  // namespace
