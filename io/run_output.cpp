@@ -434,6 +434,9 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
   if (sim.uses_neighbors() && st.step > steps_at_start)
     log.line(fmt::format("{:.3f} M pair interactions/s ({:.1f} neighbours per particle)",
                          sim.pair_steps() / std::max(elapsed, 1e-12) / 1e6, sim.pair_steps() / std::max(ps, 1.0)));
+  if (sim.uses_neighbors() && st.step > 0)
+    log.line(fmt::format("neighbour lists built {} times in {} steps (a build every {:.1f} steps)",
+                         sim.neighbor_builds(), st.step, static_cast<double>(st.step) / std::max(sim.neighbor_builds(), 1)));
   const double peak = peak_memory_mb();
   log.line(fmt::format("peak memory {:.1f} MB ({:.0f} B per particle)", peak,
                        peak * 1e6 / std::max<double>(1.0, static_cast<double>(st.p.n_local))));

@@ -225,7 +225,7 @@ void FluidForces::force(State& st) {
   const bool walls = s_.walls && !p.chi.empty();
   const bool viscous = s_.viscous && !p.eta.empty();
   const bool pressure = s_.pressure && !p.P.empty();
-  const bool av = s_.artificial_viscosity && !p.grad_v.empty() && !p.rho.empty();
+  const bool av = s_.artificial_viscosity && !p.rho.empty() && (!s_.av_reconstruct || !p.grad_v.empty());
   const bool continuity = s_.continuity && !p.drho.empty();
   const bool antuono = (s_.antuono || st.rk_order >= 1) && !p.grad_rho.empty();
   const auto& mats = st.materials;
@@ -240,7 +240,7 @@ void FluidForces::force(State& st) {
     const double Vi = vol[i];
     const double rho_i = p.rho.empty() ? mi.rho0 : p.rho[i];
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
-    const MatD<D> gv_i = av ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
+    const MatD<D> gv_i = av && s_.av_reconstruct ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
     ContinuityRate<D> rate(p, i, s_.diffusion >= 0.0 ? s_.diffusion : 0.1 * h * mi.c / 3.0,
                            continuity && antuono);
     V F = V::Zero();

@@ -40,9 +40,11 @@ class Halo {
   std::vector<Vec> shift_;
 };
 
-// Compressed neighbour lists of owned particles: the neighbours of i are
-// j[offset[i]] .. j[offset[i+1]-1], in a fixed order (cells scanned in index order, particles
-// in storage order), so the sums built from them do not depend on the thread count.
+// Neighbour lists of owned particles: the neighbours of i are j[begin(i)] .. j[end(i) - 1], in a
+// fixed order (cells scanned in index order, particles in storage order), so the sums built
+// from them do not depend on the thread count. The list of i lives in the slots of its
+// candidates (begin(i) is the candidates' offset), so a refilter is one pass that writes in
+// place, with no count pass and no prefix sum.
 class NeighborList {
  public:
   // Builds the candidate list within `cutoff` (support + skin) and the list within `support`.
@@ -52,14 +54,14 @@ class NeighborList {
   // Single-radius build (no skin), for tests and tools.
   void build(const Particles& p, double cutoff) { build(p, cutoff, cutoff); }
 
-  std::size_t begin(std::size_t i) const { return offset_[i]; }
-  std::size_t end(std::size_t i) const { return offset_[i + 1]; }
+  std::size_t begin(std::size_t i) const { return cand_offset_[i]; }
+  std::size_t end(std::size_t i) const { return end_[i]; }
   std::uint32_t operator[](std::size_t k) const { return j_[k]; }
-  std::size_t count(std::size_t i) const { return offset_[i + 1] - offset_[i]; }
+  std::size_t count(std::size_t i) const { return end_[i] - cand_offset_[i]; }
 
-  std::size_t pairs() const { return j_.size(); }
+  std::size_t pairs() const { return pairs_; }
   std::size_t bytes() const {
-    return (offset_.capacity() + cand_offset_.capacity()) * sizeof(std::size_t) +
+    return (end_.capacity() + cand_offset_.capacity()) * sizeof(std::size_t) +
            (j_.capacity() + cand_j_.capacity()) * 4;
   }
 
@@ -67,8 +69,9 @@ class NeighborList {
   static std::vector<std::size_t> cell_order(const Particles& p, double cell_size);
 
  private:
-  std::vector<std::size_t> offset_, cand_offset_;
+  std::vector<std::size_t> end_, cand_offset_;
   std::vector<std::uint32_t> j_, cand_j_;
+  std::size_t pairs_ = 0;
 };
 
 }  // namespace rheo

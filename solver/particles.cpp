@@ -111,20 +111,27 @@ void Particles::assign_owned(const Particles& src) {
   dim = src.dim;
   n_local = src.n_local;
   Particles& from_all = const_cast<Particles&>(src);  // for_each_field is non-const; only read
-  int k = 0;
-  for_each_field([&](const char*, auto& dst) {
-    int index = 0;
-    from_all.for_each_field([&](const char*, auto& from) {
-      if (index++ != k) return;
-      if constexpr (std::is_same_v<std::decay_t<decltype(dst)>, std::decay_t<decltype(from)>>) {
-        const std::size_t len = from.empty() ? 0 : n_local;
-        dst.resize(len);
-        const auto n = static_cast<std::ptrdiff_t>(len);
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t i = 0; i < n; ++i) dst[static_cast<std::size_t>(i)] = from[static_cast<std::size_t>(i)];
-      }
+  // Pairs the k-th field of this with the k-th of src and calls copy(dst, from) on each pair.
+  auto each_pair = [&](auto&& copy) {
+    int k = 0;
+    for_each_field([&](const char*, auto& dst) {
+      int index = 0;
+      from_all.for_each_field([&](const char*, auto& from) {
+        if (index++ != k) return;
+        if constexpr (std::is_same_v<std::decay_t<decltype(dst)>, std::decay_t<decltype(from)>>) copy(dst, from);
+      });
+      ++k;
     });
-    ++k;
+  };
+  each_pair([&](auto& dst, const auto& from) { dst.resize(from.empty() ? 0 : n_local); });
+  // One parallel region for all fields: a region per field cost more than the copy itself
+  // in small scenes (the PySPH dam break, 3938 particles: the check took 2.9 % of the step on
+  // one thread, 6.7 % on two).
+#pragma omp parallel
+  each_pair([&](auto& dst, const auto& from) {
+    const auto n = static_cast<std::ptrdiff_t>(dst.size());
+#pragma omp for schedule(static) nowait
+    for (std::ptrdiff_t i = 0; i < n; ++i) dst[static_cast<std::size_t>(i)] = from[static_cast<std::size_t>(i)];
   });
 }
 

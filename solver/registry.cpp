@@ -60,7 +60,9 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& sc, const std::ve
   }
   bool power_law = false;
   for (const auto& m : sc.materials) power_law = power_law || m.viscosity.type == ViscosityType::power_law;
-  const bool need_grad_v = fx.artificial_viscosity || (fx.viscosity && power_law);
+  // grad v for the AV's midpoint reconstruction (not Monaghan's raw difference) and the
+  // power-law shear rate.
+  const bool need_grad_v = (fx.artificial_viscosity && fx.fluid.av_reconstruct) || (fx.viscosity && power_law);
   // The density gradient of the diffusion: at x^{n+1} for the next rates. With the leapfrog
   // continuity and shifting, shifting's own gradient pass at x^n (it runs first at the drift)
   // gives it, so no pass here.
