@@ -73,6 +73,9 @@ class Gradients final : public Effect {
   void allocate(Particles& p) const override;
   void pre_force(State& st) override { compute(st); }
   void compute(State& st) const;
+  // The same pass with a per-pair hook (physics/gradient_pass.hpp).
+  template <int D, class Hook>
+  void compute(State& st, Hook& hook) const;
 
  private:
   template <int D>
@@ -207,7 +210,6 @@ class Shifting final : public Effect {
   template <int D>
   void shift_velocity(State& st);
   Gradients gradients_{true, true, true};
-  std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 
 // ---- body forces -------------------------------------------------------------------------

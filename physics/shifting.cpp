@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "physics/effects.hpp"
+#include "physics/gradient_pass.hpp"
 #include "solver/dim.hpp"
 #include "solver/loops.hpp"
 
@@ -14,42 +15,48 @@ void Shifting::allocate(Particles& p) const {
 }
 
 void Shifting::pre_drift(State& st) {
-  gradients_.compute(st);  // grad v, grad rho at x^n with the kicked velocity
   dispatch_dim(st.dim(), [&](auto d) { shift_velocity<decltype(d)::value>(st); });
 }
 
+// The shift velocity, summed in the gradient pass's traversal (grad v, grad rho at x^n with the
+// kicked velocity): one loop over the neighbours instead of two.
 template <int D>
 void Shifting::shift_velocity(State& st) {
   using V = VecD<D>;
-  Particles& p = st.p;
-  const Kernel& k = st.kernel;
-  const double h = k.support();
-  const double w_ref = k.W(h / 3.0);
-  const bool have_surface = !p.surface.empty();
-  st.volumes(volume_);
-  const std::vector<double>& vol = volume_;
-  for_each_owned(p, [&](std::size_t i) {
-    V dv = V::Zero();
-    const bool eligible = p.phase[i] == Phase::fluid && p.motion[i] == Motion::free &&
-                          !(have_surface && p.surface[i] == SurfaceClass::splash);
-    if (eligible) {
-      const double speed = p.v[i].norm();
-      const V xi = head<D>(p.x[i]);
-      for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-        const std::uint32_t j = st.neighbors[q];
-        const V xij = xi - head<D>(p.x[j]);
-        const double r = xij.norm();
-        const double ratio = k.W(r) / w_ref;
-        const double r4 = ratio * ratio * ratio * ratio;
-        dv += speed * vol[j] * (-2.0 * h / 3.0) * (1.0 + 0.2 * r4) * (k.dWdr(r) / r) * xij;
-      }
-      if (have_surface && p.surface[i] == SurfaceClass::surface) {
-        const V n = head<D>(p.normal[i]);
-        if (dv.dot(n) > 0.0) dv -= dv.dot(n) * n;
-      }
+  struct Hook {
+    Particles& p;
+    const Kernel& k;
+    double h, w_ref;
+    bool have_surface;
+    struct Acc {
+      V dv = V::Zero();
+      double speed = 0.0;
+      bool eligible = false;
+    };
+    Acc start(std::size_t i) const {
+      Acc a;
+      a.eligible = p.phase[i] == Phase::fluid && p.motion[i] == Motion::free &&
+                   !(have_surface && p.surface[i] == SurfaceClass::splash);
+      if (a.eligible) a.speed = p.v[i].norm();
+      return a;
     }
-    p.shift[i] = widen<D>(dv);
-  });
+    void add(Acc& a, std::uint32_t, const V& xij, double r, double Vj) const {
+      if (!a.eligible) return;
+      const double ratio = k.W(r) / w_ref;
+      const double r4 = ratio * ratio * ratio * ratio;
+      a.dv += a.speed * Vj * (-2.0 * h / 3.0) * (1.0 + 0.2 * r4) * (k.dWdr(r) / r) * xij;
+    }
+    void finish(std::size_t i, Acc& a) const {
+      if (a.eligible && have_surface && p.surface[i] == SurfaceClass::surface) {
+        const V n = head<D>(p.normal[i]);
+        if (a.dv.dot(n) > 0.0) a.dv -= a.dv.dot(n) * n;
+      }
+      p.shift[i] = widen<D>(a.dv);
+    }
+  };
+  const double h = st.kernel.support();
+  Hook hook{st.p, st.kernel, h, st.kernel.W(h / 3.0), !st.p.surface.empty()};
+  gradients_.compute<D>(st, hook);
 }
 
 void Shifting::post_drift(State& st) {

@@ -1,0 +1,86 @@
+#pragma once
+// The gradient pass (grad v, grad rho; Gradients in physics/effects.hpp), with a hook for an
+// effect that needs its own sum over the same neighbours in the same traversal: Shifting sums
+// its shift velocity here. For each owned particle i, `hook.start(i)` makes an accumulator on
+// the thread's stack, `hook.add(acc, j, xij, r, V_j)` sees every neighbour of a fluid i (solid
+// ones too), and `hook.finish(i, acc)` runs once per owned particle after the sums.
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/LU>
+
+#include "physics/effects.hpp"
+#include "physics/formulas.hpp"
+#include "solver/dim.hpp"
+#include "solver/loops.hpp"
+
+namespace rheo {
+
+struct NoPairHook {
+  struct Acc {};
+  Acc start(std::size_t) const { return {}; }
+  template <class V>
+  void add(Acc&, std::uint32_t, const V&, double, double) const {}
+  void finish(std::size_t, const Acc&) const {}
+};
+
+template <int D, class Hook>
+void Gradients::compute(State& st, Hook& hook) const {
+  using V = VecD<D>;
+  using M = MatD<D>;
+  Particles& p = st.p;
+  const auto grad = st.gradient();
+  const bool walls = !p.chi.empty();
+  const bool do_v = velocity_ && !p.grad_v.empty();
+  const bool do_rho = density_ && !p.grad_rho.empty() && !p.rho.empty();
+  const double h = st.kernel.support();
+  const bool renorm = do_rho && renormalise_ && st.rk_order < 1;
+  std::vector<double>& vol = volume_;
+  st.volumes(vol);
+  for_each_owned(p, [&](std::size_t i) {
+    M gv = M::Zero();
+    V gr = V::Zero();
+    M A = M::Zero();
+    auto acc = hook.start(i);
+    if (p.phase[i] == Phase::fluid) {
+      const V xi = head<D>(p.x[i]), vi = head<D>(p.v[i]);
+      const double rho_i = do_rho ? p.rho[i] : 0.0;
+      for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+        const std::uint32_t j = st.neighbors[q];
+        const bool fluid_j = p.phase[j] == Phase::fluid;
+        const V xij = xi - head<D>(p.x[j]);
+        const double r = xij.norm();
+        hook.add(acc, j, xij, r, vol[j]);
+        // Without walls, solid neighbours carry no meaningful fluid state.
+        if (!fluid_j && !walls) continue;
+        const V g = grad.template at<D>(i, xij, r);
+        const double Vj = vol[j];
+        if (do_v) {
+          const V vj = fluid_j ? head<D>(p.v[j])
+                               : formula::ghost_velocity<V>(head<D>(p.v[j]), vi, p.chi[j], p.chi[i], h);
+          gv += Vj * (vj - vi) * g.transpose();
+        }
+        // The density gradient (for the Antuono diffusion) is that of particle i's own
+        // material: a fluid neighbour of another material is left out, and a wall neighbour's
+        // density is taken in i's units, rho0_i rho_j / rho0_j (walls get their density from
+        // their own material's law). A single fluid whose walls share its rest density gets
+        // the same gradient as before.
+        if (do_rho && (!fluid_j || p.material[j] == p.material[i])) {
+          const double rho_j = fluid_j || st.rho0(i) == st.rho0(j) ? p.rho[j] : st.rho0(i) * p.rho[j] / st.rho0(j);
+          gr += Vj * (rho_j - rho_i) * g;
+          if (renorm) A -= Vj * g * xij.transpose();
+        }
+      }
+      if (renorm) {
+        // Invert A; leave the gradient uncorrected where A is singular (isolated particles).
+        const double det = A.determinant();
+        if (std::abs(det) > 1e-3) gr = A.inverse() * gr;
+      }
+    }
+    if (do_v) p.grad_v[i] = widen<D>(gv);
+    if (do_rho) p.grad_rho[i] = widen<D>(gr);
+    hook.finish(i, acc);
+  });
+}
+
+}  // namespace rheo
