@@ -372,8 +372,9 @@ void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& 
   // Density diffusion form by default: MODEL.md section 3's fluctuation form for plain kernels,
   // except under a body force, where diffusing rho - rho0 works against the hydrostatic density
   // (the tank's bottom pressure drifts 10 % in 100 periods) and the Antuono form is used; RK
-  // kernels always use the Antuono form. (The Antuono form for a plain kernel without a body
-  // force lets a long periodic run gain energy: tests/stability/README.md, coincident pair.)
+  // kernels always use the Antuono form. (With the split density update the Antuono form for a
+  // plain kernel without a body force let a long periodic run gain energy; with the leapfrog
+  // update it no longer does: tests/stability/README.md, coincident pair.)
   bool body_force = false;
   for (const auto& [key, opts] : entries) body_force = body_force || key.Scalar() == "gravity" || key.Scalar() == "body_force";
   const std::string default_form = sc.rk_order >= 1 || body_force ? "antuono" : "fluctuation";
