@@ -21,8 +21,12 @@ template <int D>
 class ContinuityRate {
  public:
   using V = VecD<D>;
-  ContinuityRate(const Particles& p, std::size_t i, double xi, bool antuono)
-      : xi_(xi), antuono_(antuono), grho_i_(antuono ? head<D>(p.grad_rho[i]) : V::Zero()) {}
+  // `diffusion` is the scene's xi; < 0: the delta-SPH default 0.1 h c / 3 of i's material.
+  ContinuityRate(const State& st, std::size_t i, double diffusion, bool antuono)
+      : xi_(diffusion >= 0.0 ? diffusion
+                             : 0.1 * st.kernel.support() * st.materials[static_cast<std::size_t>(st.p.material[i])].c / 3.0),
+        antuono_(antuono),
+        grho_i_(antuono ? head<D>(st.p.grad_rho[i]) : V::Zero()) {}
 
   void add(const State& st, std::size_t i, std::uint32_t j, const V& xij, double r, const V& g,
            double Vj, const V& v_i, const V& v_j) {
@@ -192,8 +196,7 @@ void FluidForces::force(State& st) {
     const double rho_i = p.rho.empty() ? mi.rho0 : p.rho[i];
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
     const MatD<D> gv_i = av && s_.av_reconstruct ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
-    ContinuityRate<D> rate(p, i, s_.diffusion >= 0.0 ? s_.diffusion : 0.1 * h * mi.c / 3.0,
-                           continuity && antuono);
+    ContinuityRate<D> rate(st, i, s_.diffusion, continuity && antuono);
     V F = V::Zero();
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
@@ -247,7 +250,6 @@ void Continuity::advance(State& st) {
   using V = VecD<D>;
   Particles& p = st.p;
   const auto grad = st.gradient();
-  const double h = st.kernel.support();
   const double dt = st.dt;
   const bool antuono = (s_.antuono || st.rk_order >= 1) && !p.grad_rho.empty();
   std::vector<double>& vol = volume_;
@@ -256,8 +258,7 @@ void Continuity::advance(State& st) {
   for_each_owned(p, [&](std::size_t i) {
     p.drho[i] = 0.0;
     if (p.motion[i] != Motion::free || p.phase[i] != Phase::fluid) return;
-    const Material& mi = st.materials[static_cast<std::size_t>(p.material[i])];
-    ContinuityRate<D> rate(p, i, s_.diffusion >= 0.0 ? s_.diffusion : 0.1 * h * mi.c / 3.0, antuono);
+    ContinuityRate<D> rate(st, i, s_.diffusion, antuono);
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];

@@ -28,7 +28,7 @@ import subprocess
 import sys
 import time
 
-from rheo_log import cpu_model, stage_rows
+from rheo_log import cpu_model, stage_rows, summary
 
 try:
     import numpy as np
@@ -63,16 +63,8 @@ def run_case(rheo, scene, outdir, threads):
     rate, rss = float("nan"), usage.ru_maxrss / 1024.0  # (includes the forked Python: a fallback)
     log = os.path.join(outdir, "log.txt")
     if os.path.exists(log):
-        for line in open(log):
-            m = re.search(r"([0-9.]+) M particle-steps/s", line)
-            if m:
-                rate = float(m.group(1))
-            m = re.match(r"total \(wall\)\s+([0-9.]+)", line)
-            if m:
-                wall = float(m.group(1))
-            m = re.search(r"peak memory ([0-9.]+) MB", line)
-            if m:
-                rss = float(m.group(1))
+        s = summary(open(log).read().splitlines())
+        rate, wall, rss = s.get("rate_mps", rate), s.get("total_wall_s", wall), s.get("peak_mb", rss)
     return code, wall, rate, rss
 
 

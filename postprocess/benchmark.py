@@ -29,7 +29,7 @@ import statistics
 import subprocess
 import sys
 
-from rheo_log import cpu_model, stage_rows
+from rheo_log import cpu_model, stage_rows, summary
 
 try:
     import yaml
@@ -91,13 +91,11 @@ def run(rheo, scene, outdir, threads):
             staged += seconds
     res["stages"] = stages
     res["step_seconds"] = staged
-    m = re.search(r"(\d+) steps, (\d+) particle-steps", table)
-    res["steps"] = int(m.group(1))
+    s = summary(table.splitlines())
+    res["steps"] = s["steps"]
     res["mps"] = res["particles"] * res["steps"] / staged / 1e6
-    m = re.search(r"\(([0-9.]+) neighbours per particle\)", table)
-    res["neighbours"] = float(m.group(1)) if m else 0.0
-    m = re.search(r"peak memory ([0-9.]+) MB", table)
-    res["peak_mb"] = float(m.group(1))
+    res["neighbours"] = s.get("neighbours", 0.0)
+    res["peak_mb"] = s["peak_mb"]
     res["bytes_per_particle"] = res["peak_mb"] * 1e6 / res["particles"]
     return res
 

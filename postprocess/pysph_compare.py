@@ -46,7 +46,7 @@ import subprocess
 import sys
 import time
 
-from rheo_log import cpu_model, stage_rows
+from rheo_log import cpu_model, stage_rows, summary
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -191,16 +191,10 @@ def rheo_run(rheo, scene, outdir, threads, sets, wait):
     code, wall, cpu, busy = run_timed(cmd, outdir + ".stdout.txt", None, wait)
     if code != 0:
         raise RuntimeError("rheo failed on %s (exit %d), see %s/log.txt" % (scene, code, outdir))
-    loop, steps = float("nan"), 0
     lines = open(os.path.join(outdir, "log.txt")).read().splitlines()
     stages = stage_rows(lines)
-    for line in lines:
-        m = re.match(r"total \(wall\)\s+([0-9.]+)", line)
-        if m:
-            loop = float(m.group(1))
-        m = re.match(r"(\d+) steps, (\d+) particle-steps", line)
-        if m:
-            steps = int(m.group(1))
+    s = summary(lines)
+    loop, steps = s.get("total_wall_s", float("nan")), s.get("steps", 0)
     return dict(loop_wall_s=loop, process_wall_s=wall, cpu_s=cpu, other_cores_before=busy["before"],
                 other_cores_during=busy["during"], steps=steps, stages=stages)
 

@@ -79,7 +79,8 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& sc, const std::ve
     v->c_visc = fx.c_visc;
     e.push_back(std::move(v));
   }
-  if (fx.pressure || fx.viscosity || fx.continuity) e.push_back(std::make_unique<FluidForces>(fx.fluid));
+  // The force pass; with the leapfrog continuity the density rate has its own pass.
+  if (fx.pressure || fx.viscosity || fx.continuity_split) e.push_back(std::make_unique<FluidForces>(fx.fluid));
   for (const auto& bf : fx.body_forces) e.push_back(std::make_unique<BodyForce>(bf));
 #if RHEO_WITH_THERMAL_SOLIDS
   if (fx.heat_conduction)
