@@ -127,6 +127,10 @@ struct FluidForceSettings {
   double diffusion = -1.0;             // xi; < 0: delta-SPH default 0.1 h c / 3
   bool antuono = true;                 // diffusion with the linear part of rho removed
   bool walls = false;                  // ghost velocity for fluid-solid pairs
+  // grad rho (renormalised with a plain kernel) summed in this pass, at x^{n+1} with rho^{n+1}:
+  // what the Gradients effect would compute in its own pass before the forces, for a scene that
+  // needs grad rho only for the next step's continuity (registry.cpp decides).
+  bool density_gradient = false;
 };
 class FluidForces final : public Effect {
  public:
@@ -134,7 +138,8 @@ class FluidForces final : public Effect {
   std::string name() const override { return "fluid_forces"; }
   unsigned stages() const override { return kForce | (s_.continuity ? kDensityRate : 0u); }
   void allocate(Particles& p) const override {
-    if (s_.continuity) p.allocate(Field::density);
+    if (s_.continuity || s_.density_gradient) p.allocate(Field::density);
+    if (s_.density_gradient) p.allocate(Field::density_grad);
   }
   void force(State& st) override;
   const FluidForceSettings& settings() const { return s_; }

@@ -184,29 +184,38 @@ void FluidForces::force(State& st) {
   const bool continuity = s_.continuity && !p.drho.empty();
   const bool antuono = (s_.antuono || st.rk_order >= 1) && !p.grad_rho.empty();
   const auto& mats = st.materials;
+  const bool grad_rho = s_.density_gradient && !p.grad_rho.empty() && !p.rho.empty();
+  const bool renorm = grad_rho && st.rk_order < 1;
+  const bool grad_walls = !p.chi.empty();  // without walls, solid neighbours carry no fluid state
   std::vector<double>& vol = volume_;
   st.volumes(vol);
 
   for_each_owned(p, [&](std::size_t i) {
     const bool fluid_i = p.phase[i] == Phase::fluid;
+    const bool free_i = p.motion[i] == Motion::free;
+    const bool grad_i = grad_rho && fluid_i;
     if (continuity) p.drho[i] = 0.0;
-    if (p.motion[i] != Motion::free) return;
+    if (grad_rho) p.grad_rho[i].setZero();
+    if (!free_i && !grad_i) return;
     const Material& mi = mats[static_cast<std::size_t>(p.material[i])];
     const double Vi = vol[i];
     const double rho_i = p.rho.empty() ? mi.rho0 : p.rho[i];
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
     const MatD<D> gv_i = av && s_.av_reconstruct ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
     ContinuityRate<D> rate(st, i, s_.diffusion, continuity && antuono);
+    DensityGradientSum<D> grho(st, i, renorm);
     V F = V::Zero();
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
       const bool fluid_j = p.phase[j] == Phase::fluid;
       if (!fluid_i && !fluid_j) continue;  // solid pairs: bonds and contact, not SPH
       const V xij = xi - head<D>(p.x[j]);
-      const V v_j = head<D>(p.v[j]);
       const double r = xij.norm();
       const V g = grad.template at<D>(i, xij, r);
       const double Vj = vol[j];
+      if (grad_i && (fluid_j || grad_walls)) grho.add(st, i, j, fluid_j, xij, g, Vj);
+      if (!free_i) continue;
+      const V v_j = head<D>(p.v[j]);
       if (pressure) {
         double Psum = p.P[i] + p.P[j];
         if (av && ((fluid_i && fluid_j) || s_.av_walls)) {
@@ -235,6 +244,8 @@ void FluidForces::force(State& st) {
       }
       if (continuity && fluid_i) rate.add(st, i, j, xij, r, g, Vj, v_i, v_j);
     }
+    if (grad_i) p.grad_rho[i] = widen<D>(grho.value());
+    if (!free_i) return;
     p.a[i] += widen<D>(F) / p.m[i];
     if (continuity && fluid_i) p.drho[i] = rate.rate(rho_i);
   });

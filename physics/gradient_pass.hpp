@@ -24,6 +24,43 @@ struct NoPairHook {
   void finish(std::size_t, const Acc&) const {}
 };
 
+// grad rho of fluid particle i in difference form, sum_j V_j (rho_j - rho_i) grad W_ij, summed
+// pair by pair; with `renormalise`, corrected by the inverse of A_i = -sum_j V_j grad W_ij x_ij^T
+// (Randles & Libersky 1996). The one formula of the gradient pass and of the force pass that
+// carries it (FluidForceSettings::density_gradient).
+template <int D>
+class DensityGradientSum {
+ public:
+  using V = VecD<D>;
+  DensityGradientSum(const State& st, std::size_t i, bool renormalise)
+      : renorm_(renormalise), rho_i_(st.p.rho.empty() ? 0.0 : st.p.rho[i]), rho0_i_(st.rho0(i)) {}
+
+  // The density gradient is that of particle i's own material: a fluid neighbour of another
+  // material is left out, and a wall neighbour's density is taken in i's units,
+  // rho0_i rho_j / rho0_j (walls get their density from their own material's law). A single
+  // fluid whose walls share its rest density gets the plain difference.
+  void add(const State& st, std::size_t i, std::uint32_t j, bool fluid_j, const V& xij, const V& g,
+           double Vj) {
+    const Particles& p = st.p;
+    if (fluid_j && p.material[j] != p.material[i]) return;
+    const double rho0_j = st.rho0(j);
+    const double rho_j = fluid_j || rho0_i_ == rho0_j ? p.rho[j] : rho0_i_ * p.rho[j] / rho0_j;
+    gr_ += Vj * (rho_j - rho_i_) * g;
+    if (renorm_) A_ -= Vj * g * xij.transpose();
+  }
+  // Inverts A; leaves the gradient uncorrected where A is singular (isolated particles).
+  V value() const {
+    if (renorm_ && std::abs(A_.determinant()) > 1e-3) return A_.inverse() * gr_;
+    return gr_;
+  }
+
+ private:
+  bool renorm_;
+  double rho_i_, rho0_i_;
+  V gr_ = V::Zero();
+  MatD<D> A_ = MatD<D>::Zero();
+};
+
 template <int D, class Hook>
 void Gradients::compute(State& st, Hook& hook) const {
   using V = VecD<D>;
@@ -40,11 +77,10 @@ void Gradients::compute(State& st, Hook& hook) const {
   for_each_owned(p, [&](std::size_t i) {
     M gv = M::Zero();
     V gr = V::Zero();
-    M A = M::Zero();
     auto acc = hook.start(i);
     if (p.phase[i] == Phase::fluid) {
       const V xi = head<D>(p.x[i]), vi = head<D>(p.v[i]);
-      const double rho_i = do_rho ? p.rho[i] : 0.0;
+      DensityGradientSum<D> grho(st, i, renorm);
       for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
         const std::uint32_t j = st.neighbors[q];
         const bool fluid_j = p.phase[j] == Phase::fluid;
@@ -60,22 +96,9 @@ void Gradients::compute(State& st, Hook& hook) const {
                                : formula::ghost_velocity<V>(head<D>(p.v[j]), vi, p.chi[j], p.chi[i], h);
           gv += Vj * (vj - vi) * g.transpose();
         }
-        // The density gradient (for the Antuono diffusion) is that of particle i's own
-        // material: a fluid neighbour of another material is left out, and a wall neighbour's
-        // density is taken in i's units, rho0_i rho_j / rho0_j (walls get their density from
-        // their own material's law). A single fluid whose walls share its rest density gets
-        // the same gradient as before.
-        if (do_rho && (!fluid_j || p.material[j] == p.material[i])) {
-          const double rho_j = fluid_j || st.rho0(i) == st.rho0(j) ? p.rho[j] : st.rho0(i) * p.rho[j] / st.rho0(j);
-          gr += Vj * (rho_j - rho_i) * g;
-          if (renorm) A -= Vj * g * xij.transpose();
-        }
+        if (do_rho) grho.add(st, i, j, fluid_j, xij, g, Vj);
       }
-      if (renorm) {
-        // Invert A; leave the gradient uncorrected where A is singular (isolated particles).
-        const double det = A.determinant();
-        if (std::abs(det) > 1e-3) gr = A.inverse() * gr;
-      }
+      if (do_rho) gr = grho.value();
     }
     if (do_v) p.grad_v[i] = widen<D>(gv);
     if (do_rho) p.grad_rho[i] = widen<D>(gr);

@@ -68,7 +68,12 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& sc, const std::ve
   // gives it, so no pass here.
   const bool need_grad_rho = fx.continuity && (sc.rk_order >= 1 || fx.fluid.antuono) &&
                              (fx.continuity_split || !fx.shifting);
-  if (need_grad_v || need_grad_rho)
+  const bool force_pass = fx.pressure || fx.viscosity || fx.continuity_split;
+  // Without grad v, and with the leapfrog continuity (the split's force pass reads the
+  // neighbours' grad rho as it goes), grad rho is summed in the force pass: same positions, same
+  // densities, one traversal fewer (bit-identical results).
+  const bool grad_rho_in_forces = need_grad_rho && !need_grad_v && !fx.continuity_split && force_pass;
+  if (need_grad_v || (need_grad_rho && !grad_rho_in_forces))
     e.push_back(std::make_unique<Gradients>(need_grad_v, need_grad_rho, true));
 #if RHEO_WITH_THERMAL_SOLIDS
   if (fx.thermal()) e.push_back(std::make_unique<TemperatureFromEnergy>());
@@ -80,7 +85,11 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& sc, const std::ve
     e.push_back(std::move(v));
   }
   // The force pass; with the leapfrog continuity the density rate has its own pass.
-  if (fx.pressure || fx.viscosity || fx.continuity_split) e.push_back(std::make_unique<FluidForces>(fx.fluid));
+  if (force_pass) {
+    FluidForceSettings f = fx.fluid;
+    f.density_gradient = grad_rho_in_forces;
+    e.push_back(std::make_unique<FluidForces>(f));
+  }
   for (const auto& bf : fx.body_forces) e.push_back(std::make_unique<BodyForce>(bf));
 #if RHEO_WITH_THERMAL_SOLIDS
   if (fx.heat_conduction)
