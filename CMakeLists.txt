@@ -17,6 +17,9 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 set(RHEO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+# std::sqrt need not set errno (the solver never reads it): a bare square-root instruction, and
+# loops over square roots can be vectorised.
+set(RHEO_MATH -fno-math-errno)
 # OFF builds a fluid-only rheo (no heat or solid effects compiled in), for the cost comparison
 # of docs/accuracy-cost.md; the default build has everything.
 option(RHEO_WITH_THERMAL_SOLIDS "compile the heat and solid effects" ON)
@@ -49,13 +52,13 @@ add_library(rheo_core
 )
 target_include_directories(rheo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rheo_core PRIVATE RHEO_WITH_THERMAL_SOLIDS=$<BOOL:${RHEO_WITH_THERMAL_SOLIDS}>)
-target_compile_options(rheo_core PRIVATE ${RHEO_WARNINGS})
+target_compile_options(rheo_core PRIVATE ${RHEO_WARNINGS} ${RHEO_MATH})
 target_link_libraries(rheo_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX fmt::fmt
                       ${VTK_LIBRARIES} HDF5::HDF5)
 vtk_module_autoinit(TARGETS rheo_core MODULES ${VTK_LIBRARIES})
 
 add_executable(rheo solver/main.cpp)
-target_compile_options(rheo PRIVATE ${RHEO_WARNINGS})
+target_compile_options(rheo PRIVATE ${RHEO_WARNINGS} ${RHEO_MATH})
 target_link_libraries(rheo PRIVATE rheo_core CLI11::CLI11)
 
 include(CTest)

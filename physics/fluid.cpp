@@ -22,14 +22,16 @@ class ContinuityRate {
  public:
   using V = VecD<D>;
   // `diffusion` is the scene's xi; < 0: the delta-SPH default 0.1 h c / 3 of i's material.
-  ContinuityRate(const State& st, std::size_t i, double diffusion, bool antuono)
-      : xi_(diffusion >= 0.0 ? diffusion
+  ContinuityRate(const State& st, const KernelGradient& grad, std::size_t i, double diffusion, bool antuono)
+      : grad_(grad),
+        xi_(diffusion >= 0.0 ? diffusion
                              : 0.1 * st.kernel.support() * st.materials[static_cast<std::size_t>(st.p.material[i])].c / 3.0),
         antuono_(antuono),
         grho_i_(antuono ? head<D>(st.p.grad_rho[i]) : V::Zero()) {}
 
-  void add(const State& st, std::size_t i, std::uint32_t j, const V& xij, double r, const V& g,
-           double Vj, const V& v_i, const V& v_j) {
+  // Pair (i, j) in list slot `slot`, r2 = |x_ij|^2, g = grad W_ij.
+  void add(const State& st, std::size_t i, std::uint32_t j, std::size_t slot, const V& xij, double r2,
+           const V& g, double Vj, const V& v_i, const V& v_j) {
     const Particles& p = st.p;
     div_v_ += Vj * (v_j - v_i).dot(g);
     // Diffusion only between particles of one material: across an interface between two
@@ -41,16 +43,17 @@ class ContinuityRate {
     if (antuono_) {
       // Antuono et al. 2021 form with the linear part of rho removed.
       const double psi = (p.rho[j] - p.rho[i]) + 0.5 * (grho_i_ + head<D>(p.grad_rho[j])).dot(xij);
-      diffusion_ += 2.0 * xi_ * psi * (-xij.dot(g) / (r * r)) * Vj;
+      diffusion_ += 2.0 * xi_ * psi * (-xij.dot(g) / r2) * Vj;
     } else {
       // Diffuse the fluctuation about rest density (MODEL.md section 3).
       const double fluct = (p.rho[j] - st.rho0(j)) - (p.rho[i] - st.rho0(i));
-      diffusion_ -= 2.0 * xi_ * Vj * fluct * st.kernel.dWdr(r) / r;
+      diffusion_ -= 2.0 * xi_ * Vj * fluct * grad_.factor(slot, r2);
     }
   }
   double rate(double rho_i) const { return -rho_i * div_v_ + diffusion_; }
 
  private:
+  const KernelGradient& grad_;
   double xi_;
   bool antuono_;
   V grho_i_;
@@ -202,7 +205,7 @@ void FluidForces::force(State& st) {
     const double rho_i = p.rho.empty() ? mi.rho0 : p.rho[i];
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
     const MatD<D> gv_i = av && s_.av_reconstruct ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
-    ContinuityRate<D> rate(st, i, s_.diffusion, continuity && antuono);
+    ContinuityRate<D> rate(st, grad, i, s_.diffusion, continuity && antuono);
     DensityGradientSum<D> grho(st, i, renorm);
     V F = V::Zero();
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
@@ -210,8 +213,8 @@ void FluidForces::force(State& st) {
       const bool fluid_j = p.phase[j] == Phase::fluid;
       if (!fluid_i && !fluid_j) continue;  // solid pairs: bonds and contact, not SPH
       const V xij = xi - head<D>(p.x[j]);
-      const double r = xij.norm();
-      const V g = grad.template at<D>(i, xij, r);
+      const double r2 = xij.squaredNorm();
+      const V g = grad.template at_slot<D>(i, q, xij, r2);
       const double Vj = vol[j];
       if (grad_i && (fluid_j || grad_walls)) grho.add(st, i, j, fluid_j, xij, g, Vj);
       if (!free_i) continue;
@@ -223,7 +226,7 @@ void FluidForces::force(State& st) {
           V u = v_i - v_j;
           if (s_.av_reconstruct && fluid_i && fluid_j) u -= 0.5 * (gv_i + corner<D>(p.grad_v[j])) * xij;
           const Material& mj = mats[static_cast<std::size_t>(p.material[j])];
-          Psum += formula::artificial_viscosity_q<V>(u, xij, r, hh, 0.5 * (mi.c + mj.c), s_.av_coefficient) *
+          Psum += formula::artificial_viscosity_q<V>(u, xij, r2, hh, 0.5 * (mi.c + mj.c), s_.av_coefficient) *
                   (p.rho[i] + p.rho[j]);
         }
         F -= Vi * Vj * Psum * g;
@@ -240,9 +243,9 @@ void FluidForces::force(State& st) {
           eta = p.eta[j];
           if (walls) vi = formula::ghost_velocity<V>(v_i, v_j, p.chi[i], p.chi[j], h);
         }
-        F += formula::morris_factor<V>(eta, Vi, Vj, xij, g, r) * (vi - vj);
+        F += formula::morris_factor<V>(eta, Vi, Vj, xij, g, r2) * (vi - vj);
       }
-      if (continuity && fluid_i) rate.add(st, i, j, xij, r, g, Vj, v_i, v_j);
+      if (continuity && fluid_i) rate.add(st, i, j, q, xij, r2, g, Vj, v_i, v_j);
     }
     if (grad_i) p.grad_rho[i] = widen<D>(grho.value());
     if (!free_i) return;
@@ -269,13 +272,13 @@ void Continuity::advance(State& st) {
   for_each_owned(p, [&](std::size_t i) {
     p.drho[i] = 0.0;
     if (p.motion[i] != Motion::free || p.phase[i] != Phase::fluid) return;
-    ContinuityRate<D> rate(st, i, s_.diffusion, antuono);
+    ContinuityRate<D> rate(st, grad, i, s_.diffusion, antuono);
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
       const V xij = xi - head<D>(p.x[j]);
-      const double r = xij.norm();
-      rate.add(st, i, j, xij, r, grad.template at<D>(i, xij, r), vol[j], v_i, head<D>(p.v[j]));
+      const double r2 = xij.squaredNorm();
+      rate.add(st, i, j, q, xij, r2, grad.template at_slot<D>(i, q, xij, r2), vol[j], v_i, head<D>(p.v[j]));
     }
     p.drho[i] = rate.rate(p.rho[i]);
   });

@@ -26,20 +26,21 @@ inline V ghost_velocity(const V& v_s, const V& v_f, double chi_s, double chi_f, 
 // Artificial viscosity pressure term q (MODEL.md section 6), with the velocity difference
 // reconstructed to the pair midpoint. Returns q, to be multiplied by (rho_i + rho_j).
 template <class V>
-inline double artificial_viscosity_q(const V& u_tilde, const V& xij, double r, double hh,
+inline double artificial_viscosity_q(const V& u_tilde, const V& xij, double r2, double hh,
                                      double c_mean, double zeta) {
   // min(0, t) without a branch (exactly: (t - |t|)/2 is t or 0 with no rounding); approaching
   // and receding pairs are mixed about evenly, so a branch here is mispredicted half the time.
-  const double t = hh * u_tilde.dot(xij) / (r * r + 0.01 * hh * hh);
+  const double t = hh * u_tilde.dot(xij) / (r2 + 0.01 * hh * hh);
   const double mu = 0.5 * (t - std::fabs(t));
   return zeta * (-2.0 * c_mean * mu + mu * mu);
 }
 
-// Morris et al. 1997 viscous force factor: 2 eta V_i V_j (x_ij . grad W)/r^2, times v_ij.
+// Morris et al. 1997 viscous force factor: 2 eta V_i V_j (x_ij . grad W)/r^2, times v_ij
+// (r2 = r^2).
 template <class V>
 inline double morris_factor(double eta, double Vi, double Vj, const V& xij, const V& gW,
-                            double r) {
-  return 2.0 * eta * Vi * Vj * xij.dot(gW) / (r * r);
+                            double r2) {
+  return 2.0 * eta * Vi * Vj * xij.dot(gW) / r2;
 }
 
 // Shear rate sqrt(2 D:D) from the velocity gradient.

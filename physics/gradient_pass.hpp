@@ -2,7 +2,7 @@
 // The gradient pass (grad v, grad rho; Gradients in physics/effects.hpp), with a hook for an
 // effect that needs its own sum over the same neighbours in the same traversal: Shifting sums
 // its shift velocity here. For each owned particle i, `hook.start(i)` makes an accumulator on
-// the thread's stack, `hook.add(acc, j, xij, r, V_j)` sees every neighbour of a fluid i (solid
+// the thread's stack, `hook.add(acc, j, xij, r2, V_j)` (r2 = |x_ij|^2) sees every neighbour of a fluid i (solid
 // ones too), and `hook.finish(i, acc)` runs once per owned particle after the sums.
 #include <cmath>
 #include <cstdint>
@@ -85,11 +85,11 @@ void Gradients::compute(State& st, Hook& hook) const {
         const std::uint32_t j = st.neighbors[q];
         const bool fluid_j = p.phase[j] == Phase::fluid;
         const V xij = xi - head<D>(p.x[j]);
-        const double r = xij.norm();
-        hook.add(acc, j, xij, r, vol[j]);
+        const double r2 = xij.squaredNorm();
+        hook.add(acc, j, xij, r2, vol[j]);
         // Without walls, solid neighbours carry no meaningful fluid state.
         if (!fluid_j && !walls) continue;
-        const V g = grad.template at<D>(i, xij, r);
+        const V g = grad.template at_slot<D>(i, q, xij, r2);
         const double Vj = vol[j];
         if (do_v) {
           const V vj = fluid_j ? head<D>(p.v[j])

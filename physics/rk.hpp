@@ -8,8 +8,11 @@
 #include <cstdint>
 #include <vector>
 
+#include <cmath>
+
 #include "physics/kernels.hpp"
 #include "solver/dim.hpp"
+#include "solver/neighbors.hpp"
 #include "solver/particles.hpp"
 
 namespace rheo {
@@ -31,8 +34,25 @@ int rk_basis(int order, const VecD<D>& xi, double* H) {
 class KernelGradient {
  public:
   KernelGradient(const Kernel& k, int order, const std::vector<RKCoefficients>* coeffs,
-                 const std::vector<std::uint8_t>* fallback)
-      : k_(k), order_(coeffs ? order : -1), coeffs_(coeffs), fallback_(fallback) {}
+                 const std::vector<std::uint8_t>* fallback, const NeighborList* list = nullptr)
+      : k_(k), order_(coeffs ? order : -1), coeffs_(coeffs), fallback_(fallback),
+        stored_(list && list->has_pair_values() ? list : nullptr) {}
+
+  // The plain kernel's dW/dr / r for the pair in neighbour-list slot `slot` at squared distance
+  // r2: the value the list stored for it (NeighborList::store_pair_values), or computed.
+  double factor(std::size_t slot, double r2) const {
+    if (stored_) return stored_->pair_value(slot);
+    const double r = std::sqrt(r2);
+    return k_.dWdr(r) / r;
+  }
+  // Gradient of W_ij with respect to x_i for the pair in list slot `slot`, x_ij = x_i - x_j,
+  // r2 = |x_ij|^2 > 0 (the pair loops' form: no square root for the plain kernel).
+  template <int D>
+  VecD<D> at_slot(std::size_t i, std::size_t slot, const VecD<D>& xij, double r2) const {
+    if (order_ < 0 || (*fallback_)[i]) return factor(slot, r2) * xij;
+    const double r = std::sqrt(r2);
+    return corrected<D>(i, xij, r, order_ == 0 ? k_.dWdr(r) : 0.0);  // RK1, RK2 need only W
+  }
 
   // Gradient of W_ij with respect to x_i, for x_ij = x_i - x_j and r = |x_ij| > 0 (the
   // 3-component form of at<D>, for code outside the hot loops).
@@ -82,6 +102,7 @@ class KernelGradient {
   int order_;
   const std::vector<RKCoefficients>* coeffs_;
   const std::vector<std::uint8_t>* fallback_;
+  const NeighborList* stored_;
 };
 
 struct RKSettings {

@@ -40,8 +40,9 @@ void Shifting::shift_velocity(State& st) {
       if (a.eligible) a.speed = p.v[i].norm();
       return a;
     }
-    void add(Acc& a, std::uint32_t, const V& xij, double r, double Vj) const {
+    void add(Acc& a, std::uint32_t, const V& xij, double r2, double Vj) const {
       if (!a.eligible) return;
+      const double r = std::sqrt(r2);
       const double ratio = k.W(r) / w_ref;
       const double r4 = ratio * ratio * ratio * ratio;
       a.dv += a.speed * Vj * (-2.0 * h / 3.0) * (1.0 + 0.2 * r4) * (k.dWdr(r) / r) * xij;

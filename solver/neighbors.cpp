@@ -164,6 +164,7 @@ void NeighborList::build(const Particles& p, double cutoff, double support) {
 void NeighborList::compact(const Particles& p, double support) {
   const std::size_t n = cand_offset_.empty() ? 0 : cand_offset_.size() - 1;
   const double r2 = support * support;
+  values_ready_ = false;
   end_.resize(n);
   j_.resize(cand_j_.size());
   std::size_t pairs = 0;

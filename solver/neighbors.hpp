@@ -62,8 +62,21 @@ class NeighborList {
   std::size_t pairs() const { return pairs_; }
   std::size_t bytes() const {
     return (end_.capacity() + cand_offset_.capacity()) * sizeof(std::size_t) +
-           (j_.capacity() + cand_j_.capacity()) * 4;
+           (j_.capacity() + cand_j_.capacity() + value_.capacity()) * 4;
   }
+
+  // A value of each listed pair's distance stored in the pair's slot, f(r2, out, n) filling
+  // out[k] from r2[k] = |x_ij|^2 for one particle's n pairs: the kernel's
+  // gradient factor dW/dr / r (physics/rk.hpp, KernelGradient), computed once after the lists
+  // are refiltered and read by every pair pass at these positions (the pre-force and force
+  // passes, and the next step's passes at the drift) instead of a square root, a kernel and a
+  // division per pair per pass. Stored in single precision (4 bytes a slot; relative error
+  // 6e-8, the same for (i, j) and (j, i), so pair forces stay antisymmetric). build and compact
+  // discard the values; a pass that finds none computes the kernel itself.
+  template <class F>
+  void store_pair_values(const Particles& p, F&& f);
+  bool has_pair_values() const { return values_ready_; }
+  float pair_value(std::size_t k) const { return value_[k]; }
 
   // Permutation that sorts owned particles by cell (stable), for cache locality.
   static std::vector<std::size_t> cell_order(const Particles& p, double cell_size);
@@ -71,7 +84,31 @@ class NeighborList {
  private:
   std::vector<std::size_t> end_, cand_offset_;
   std::vector<std::uint32_t> j_, cand_j_;
+  std::vector<float> value_;
+  bool values_ready_ = false;
   std::size_t pairs_ = 0;
 };
+
+template <class F>
+void NeighborList::store_pair_values(const Particles& p, F&& f) {
+  value_.resize(j_.size());
+  const auto n = static_cast<std::ptrdiff_t>(end_.size());
+#pragma omp parallel
+  {
+    // The squared distances of i's pairs first (gathers), then f over them, a loop without
+    // loads from other particles that the compiler can vectorise.
+    std::vector<double> r2;
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      const Vec xi = p.x[i];
+      const std::size_t b = cand_offset_[i], m = end_[i] - b;
+      r2.resize(m);
+      for (std::size_t k = 0; k < m; ++k) r2[k] = (xi - p.x[j_[b + k]]).squaredNorm();
+      f(r2.data(), value_.data() + b, m);
+    }
+  }
+  values_ready_ = true;
+}
 
 }  // namespace rheo

@@ -89,6 +89,7 @@ void Simulation::rebuild_neighbors(bool force) {
     if (4.0 * max2 < skin * skin) {
       refresh_halo();  // same images, current positions and fields
       st_.neighbors.compact(p, h);  // the pairs within the support now, from the candidates
+      store_kernel_factors();
       return;
     }
   }
@@ -99,7 +100,14 @@ void Simulation::rebuild_neighbors(bool force) {
   }
   ++builds_;
   build_lists();
+  store_kernel_factors();
   x_at_build_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_local));
+}
+
+void Simulation::store_kernel_factors() {
+  const Kernel& k = st_.kernel;
+  st_.neighbors.store_pair_values(
+      st_.p, [&k](const double* r2, float* out, std::size_t n) { k.gradient_factors(r2, out, n); });
 }
 
 void Simulation::build_lists() {
@@ -156,6 +164,7 @@ void Simulation::resume(const RunState& rs) {
     std::copy(now.begin(), now.end(), p.x.begin());
     refresh_halo();
     st_.neighbors.compact(p, st_.kernel.support());
+    store_kernel_factors();
     x_at_build_ = exact ? rs.x_at_build : std::vector<Vec>(now.begin(), now.end());
   }
   for (std::size_t k = 0; k < effects_.size(); ++k) {

@@ -99,6 +99,8 @@ class Simulation {
  private:
   void rebuild_neighbors(bool force = false);
   void build_lists();
+  // The kernel-gradient factor of every listed pair, for the pair passes (NeighborList::store_pair_values).
+  void store_kernel_factors();
   void compute_forces();
   void choose_dt();
   void refresh_halo();

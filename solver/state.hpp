@@ -42,7 +42,7 @@ struct State {
   // Kernel gradient for pair (i, j) seen from i, corrected when an RK kernel is in use.
   KernelGradient gradient() const {
     return KernelGradient(kernel, rk_order, p.rk.empty() ? nullptr : &p.rk,
-                          p.rk_fallback.empty() ? nullptr : &p.rk_fallback);
+                          p.rk_fallback.empty() ? nullptr : &p.rk_fallback, &neighbors);
   }
 };
 
