@@ -2,7 +2,8 @@
 // The gradient pass (grad v, grad rho; Gradients in physics/effects.hpp), with a hook for an
 // effect that needs its own sum over the same neighbours in the same traversal: Shifting sums
 // its shift velocity here. For each owned particle i, `hook.start(i)` makes an accumulator on
-// the thread's stack, `hook.add(acc, j, xij, r2, V_j)` (r2 = |x_ij|^2) sees every neighbour of a fluid i (solid
+// the thread's stack, `hook.add(acc, j, slot, xij, r2, V_j)` (slot: the pair's neighbour-list
+// slot, for KernelGradient::factor and value; r2 = |x_ij|^2) sees every neighbour of a fluid i (solid
 // ones too), and `hook.finish(i, acc)` runs once per owned particle after the sums.
 #include <cmath>
 #include <cstdint>
@@ -20,7 +21,7 @@ struct NoPairHook {
   struct Acc {};
   Acc start(std::size_t) const { return {}; }
   template <class V>
-  void add(Acc&, std::uint32_t, const V&, double, double) const {}
+  void add(Acc&, std::uint32_t, std::size_t, const V&, double, double) const {}
   void finish(std::size_t, const Acc&) const {}
 };
 
@@ -86,7 +87,7 @@ void Gradients::compute(State& st, Hook& hook) const {
         const bool fluid_j = p.phase[j] == Phase::fluid;
         const V xij = xi - head<D>(p.x[j]);
         const double r2 = xij.squaredNorm();
-        hook.add(acc, j, xij, r2, vol[j]);
+        hook.add(acc, j, q, xij, r2, vol[j]);
         // Without walls, solid neighbours carry no meaningful fluid state.
         if (!fluid_j && !walls) continue;
         const V g = grad.template at_slot<D>(i, q, xij, r2);

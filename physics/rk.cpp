@@ -16,6 +16,7 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
   using V = VecD<D>;
   using M = Eigen::Matrix<double, NB, NB>;
   const double inv_h = 1.0 / k.support();
+  const KernelGradient kv(k, -1, nullptr, nullptr, &nbr);  // the list's stored W, or computed
   M m = M::Zero();
   double H[NB];
   // Self term: xi = 0, H = (1, 0, ...).
@@ -24,7 +25,7 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
   for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
     const std::uint32_t j = nbr[q];
     const V xij = xi - head<D>(p.x[j]);
-    const double w = volume[j] * k.W(xij.norm());
+    const double w = volume[j] * kv.value(q, xij.squaredNorm());
     rk_basis<D>(NB > 1 + D ? 2 : 1, V(xij * inv_h), H);
     for (int a = 0; a < NB; ++a)
       for (int b = a; b < NB; ++b) m(a, b) += w * H[a] * H[b];
@@ -45,6 +46,7 @@ std::size_t rk_coefficients(Particles& p, const std::vector<double>& volume, con
   using V = VecD<D>;
   const auto n = static_cast<std::ptrdiff_t>(p.n_local);
   std::size_t fallbacks = 0;
+  const KernelGradient kv(k, -1, nullptr, nullptr, &nbr);  // the list's stored W and dW/dr / r
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
@@ -62,8 +64,8 @@ std::size_t rk_coefficients(Particles& p, const std::vector<double>& volume, con
       double divr = 0.0;
       for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
         const std::uint32_t j = nbr[q];
-        const double r = (xi - head<D>(p.x[j])).norm();
-        divr -= volume[j] * k.dWdr(r) * r;
+        const double r2 = (xi - head<D>(p.x[j])).squaredNorm();
+        divr -= volume[j] * kv.factor(q, r2) * r2;
       }
       if (divr < s.surface_divr) {
         p.rk_fallback[i] = 1;
@@ -77,9 +79,9 @@ std::size_t rk_coefficients(Particles& p, const std::vector<double>& volume, con
       for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
         const std::uint32_t j = nbr[q];
         const V xij = xi - head<D>(p.x[j]);
-        const double r = xij.norm();
-        S += volume[j] * k.W(r);
-        gamma += volume[j] * (k.dWdr(r) / r) * xij;
+        const double r2 = xij.squaredNorm();
+        S += volume[j] * kv.value(q, r2);
+        gamma += volume[j] * kv.factor(q, r2) * xij;
       }
       c(0, 0) = 1.0 / S;
       for (int a = 0; a < D; ++a) c(1 + a, 1) = gamma[a];

@@ -36,22 +36,28 @@ class KernelGradient {
   KernelGradient(const Kernel& k, int order, const std::vector<RKCoefficients>* coeffs,
                  const std::vector<std::uint8_t>* fallback, const NeighborList* list = nullptr)
       : k_(k), order_(coeffs ? order : -1), coeffs_(coeffs), fallback_(fallback),
-        stored_(list && list->has_pair_values() ? list : nullptr) {}
+        factors_(list && list->has_pair_values() ? list : nullptr),
+        values_(list && list->has_kernel_values() ? list : nullptr) {}
 
-  // The plain kernel's dW/dr / r for the pair in neighbour-list slot `slot` at squared distance
-  // r2: the value the list stored for it (NeighborList::store_pair_values), or computed.
-  double factor(std::size_t slot, double r2) const {
-    if (stored_) return stored_->pair_value(slot);
+  // The plain kernel's dW/dr / r and W for the pair in neighbour-list slot `slot` at squared
+  // distance r2 (0 < r2 < h^2): what the list stored for it (NeighborList::store_pair_values),
+  // or computed.
+  RHEO_INLINE double factor(std::size_t slot, double r2) const {
+    if (factors_) return factors_->kernel_factor(slot);
     const double r = std::sqrt(r2);
-    return k_.dWdr(r) / r;
+    return k_.dWdr_inside(r) / r;
+  }
+  RHEO_INLINE double value(std::size_t slot, double r2) const {
+    if (values_) return values_->kernel_value(slot);
+    return k_.W_inside(std::sqrt(r2));
   }
   // Gradient of W_ij with respect to x_i for the pair in list slot `slot`, x_ij = x_i - x_j,
-  // r2 = |x_ij|^2 > 0 (the pair loops' form: no square root for the plain kernel).
+  // r2 = |x_ij|^2 > 0 (the pair loops' form: no square root where the list has the values).
   template <int D>
-  VecD<D> at_slot(std::size_t i, std::size_t slot, const VecD<D>& xij, double r2) const {
+  RHEO_INLINE VecD<D> at_slot(std::size_t i, std::size_t slot, const VecD<D>& xij, double r2) const {
     if (order_ < 0 || (*fallback_)[i]) return factor(slot, r2) * xij;
-    const double r = std::sqrt(r2);
-    return corrected<D>(i, xij, r, order_ == 0 ? k_.dWdr(r) : 0.0);  // RK1, RK2 need only W
+    // RK1, RK2 need only W.
+    return corrected<D>(i, xij, order_ == 0 ? factor(slot, r2) : 0.0, value(slot, r2));
   }
 
   // Gradient of W_ij with respect to x_i, for x_ij = x_i - x_j and r = |x_ij| > 0 (the
@@ -68,27 +74,26 @@ class KernelGradient {
   template <int D>
   VecD<D> at(std::size_t i, const VecD<D>& xij, double r) const {
     if (order_ < 0 || (*fallback_)[i]) return (k_.dWdr(r) / r) * xij;
-    return corrected<D>(i, xij, r, order_ == 0 ? k_.dWdr(r) : 0.0);  // RK1, RK2 need only W
+    return corrected<D>(i, xij, order_ == 0 ? k_.dWdr(r) / r : 0.0, k_.W(r));  // RK1, RK2 need only W
   }
   // Plain (uncorrected) gradient.
   Vec plain(const Vec& xij, double r) const { return (k_.dWdr(r) / r) * xij; }
 
  private:
+  // The corrected gradient from the plain factor f = dW/dr / r (RK0 only) and w = W.
   template <int D>
-  VecD<D> corrected(std::size_t i, const VecD<D>& xij, double r, double dw) const {
+  RHEO_INLINE VecD<D> corrected(std::size_t i, const VecD<D>& xij, double f, double w) const {
     const auto& c = (*coeffs_)[i].c;
     if (order_ == 0) {
       // Gradient of the Shepard kernel W/S: (grad W_ij - W_ij Gamma_i / S_i) / S_i.
       const double inv_s = c(0, 0);
-      const double w = k_.W(r);
-      VecD<D> g = (dw / r) * xij;
+      VecD<D> g = f * xij;
       for (int a = 0; a < D; ++a) g[a] = (g[a] - w * inv_s * c(1 + a, 1)) * inv_s;
       return g;
     }
     const double inv_h = 1.0 / k_.support();
     double H[10];
     const int nb = rk_basis<D>(order_, xij * inv_h, H);
-    const double w = k_.W(r);
     VecD<D> g;
     for (int a = 0; a < D; ++a) {
       double s = 0.0;
@@ -102,7 +107,8 @@ class KernelGradient {
   int order_;
   const std::vector<RKCoefficients>* coeffs_;
   const std::vector<std::uint8_t>* fallback_;
-  const NeighborList* stored_;
+  const NeighborList* factors_;
+  const NeighborList* values_;
 };
 
 struct RKSettings {

@@ -25,7 +25,7 @@ void Shifting::shift_velocity(State& st) {
   using V = VecD<D>;
   struct Hook {
     Particles& p;
-    const Kernel& k;
+    KernelGradient k;  // its plain factor and value: the list's stored kernel values
     double h, w_ref;
     bool have_surface;
     struct Acc {
@@ -40,12 +40,11 @@ void Shifting::shift_velocity(State& st) {
       if (a.eligible) a.speed = p.v[i].norm();
       return a;
     }
-    void add(Acc& a, std::uint32_t, const V& xij, double r2, double Vj) const {
+    void add(Acc& a, std::uint32_t, std::size_t slot, const V& xij, double r2, double Vj) const {
       if (!a.eligible) return;
-      const double r = std::sqrt(r2);
-      const double ratio = k.W(r) / w_ref;
+      const double ratio = k.value(slot, r2) / w_ref;
       const double r4 = ratio * ratio * ratio * ratio;
-      a.dv += a.speed * Vj * (-2.0 * h / 3.0) * (1.0 + 0.2 * r4) * (k.dWdr(r) / r) * xij;
+      a.dv += a.speed * Vj * (-2.0 * h / 3.0) * (1.0 + 0.2 * r4) * k.factor(slot, r2) * xij;
     }
     void finish(std::size_t i, Acc& a) const {
       if (a.eligible && have_surface && p.surface[i] == SurfaceClass::surface) {
@@ -56,7 +55,8 @@ void Shifting::shift_velocity(State& st) {
     }
   };
   const double h = st.kernel.support();
-  Hook hook{st.p, st.kernel, h, st.kernel.W(h / 3.0), !st.p.surface.empty()};
+  Hook hook{st.p, KernelGradient(st.kernel, -1, nullptr, nullptr, &st.neighbors), h, st.kernel.W(h / 3.0),
+            !st.p.surface.empty()};
   gradients_.compute<D>(st, hook);
 }
 

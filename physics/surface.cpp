@@ -11,7 +11,7 @@ template <int D>
 void SurfaceDetection::classify(State& st) {
   using V = VecD<D>;
   Particles& p = st.p;
-  const Kernel& k = st.kernel;
+  const auto grad = st.gradient();
   const int dim = st.dim();
   const double threshold = s_.divr_threshold > 0.0 ? s_.divr_threshold : (dim == 2 ? 1.5 : 2.5);
   const int splash = s_.splash_coordination >= 0 ? s_.splash_coordination : (dim == 2 ? 4 : 8);
@@ -24,8 +24,7 @@ void SurfaceDetection::classify(State& st) {
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
       const V xij = xi - head<D>(p.x[j]);
-      const double r = xij.norm();
-      const V g = (k.dWdr(r) / r) * xij;  // the plain kernel
+      const V g = grad.factor(q, xij.squaredNorm()) * xij;  // the plain kernel
       const double Vj = vol[j];
       divr -= Vj * g.dot(xij);
       gradC += Vj * g;

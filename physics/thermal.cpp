@@ -21,7 +21,7 @@ void TemperatureFromEnergy::pre_force(State& st) {
 
 void HeatConduction::force(State& st) {
   Particles& p = st.p;
-  const Kernel& k = st.kernel;
+  const auto grad = st.gradient();
   // Every pair conducts, solid-solid included; the plain kernel keeps the sum antisymmetric.
   for_each_owned(p, [&](std::size_t i) {
     if (p.hold_T[i]) return;
@@ -30,9 +30,9 @@ void HeatConduction::force(State& st) {
     double q = 0.0;
     for (std::size_t n = st.neighbors.begin(i); n < st.neighbors.end(i); ++n) {
       const std::uint32_t j = st.neighbors[n];
-      const double r = (p.x[i] - p.x[j]).norm();
+      const double r2 = (p.x[i] - p.x[j]).squaredNorm();
       const double kij = formula::pair_conductivity(ki, law(st, j).conductivity, harmonic_);
-      q += formula::heat_flow(Vi, st.volume(j), kij, p.T[i], p.T[j], k.dWdr(r), r);
+      q += formula::heat_flow(Vi, st.volume(j), kij, p.T[i], p.T[j], grad.factor(n, r2));
     }
     p.de[i] += q / p.m[i];
   });

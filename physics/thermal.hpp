@@ -19,9 +19,9 @@ inline double pair_conductivity(double ki, double kj, bool harmonic) {
   const double s = ki + kj;
   return s > 0.0 ? 4.0 * ki * kj / s : 0.0;
 }
-inline double heat_flow(double Vi, double Vj, double kij, double Ti, double Tj, double dWdr,
-                        double r) {
-  return Vi * Vj * kij * (Tj - Ti) * (-dWdr) / r;  // -x.gradW / r^2 = -dW/dr / r
+// `factor` is the kernel's dW/dr / r at the pair's distance (-x.gradW / r^2 = -dW/dr / r).
+inline double heat_flow(double Vi, double Vj, double kij, double Ti, double Tj, double factor) {
+  return Vi * Vj * kij * (Tj - Ti) * (-factor);
 }
 }  // namespace formula
 

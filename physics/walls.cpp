@@ -17,6 +17,7 @@ bool same_law(const EquationOfState& a, const EquationOfState& b) {
 void Walls::pre_force(State& st) {
   Particles& p = st.p;
   const Kernel& k = st.kernel;
+  const KernelGradient kv(k, -1, nullptr, nullptr, &st.neighbors);  // the list's stored W, or computed
   // Same-phase fraction chi for every particle (self included), used for the ghost velocity.
   for_each_owned(p, [&](std::size_t i) {
     // Away from the interface every neighbour has i's phase and chi is exactly 1: no kernel
@@ -31,7 +32,7 @@ void Walls::pre_force(State& st) {
     double all = k.W0(), same = k.W0();
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
-      const double w = k.W((p.x[i] - p.x[j]).norm());
+      const double w = kv.value(q, (p.x[i] - p.x[j]).squaredNorm());
       all += w;
       if (p.phase[j] == p.phase[i]) same += w;
     }
@@ -52,7 +53,7 @@ void Walls::pre_force(State& st) {
       if (p.phase[j] != Phase::fluid) continue;
       if (!same_law(st.materials[static_cast<std::size_t>(p.material[j])].eos, mi.eos)) other_law = true;
       const Vec xsf = p.x[i] - p.x[j];
-      const double w = k.W(xsf.norm());
+      const double w = kv.value(q, xsf.squaredNorm());
       const Vec a_f = st.body_acceleration[static_cast<std::size_t>(p.material[j])];
       num += w * (p.P[j] + p.rho[j] * (a_f - a_s).dot(xsf));
       den += w;
@@ -79,7 +80,7 @@ void Walls::pre_force(State& st) {
           const std::uint32_t j = st.neighbors[q];
           if (p.phase[j] != Phase::fluid) continue;
           const Material& mf = st.materials[static_cast<std::size_t>(p.material[j])];
-          ratio += k.W((p.x[i] - p.x[j]).norm()) * mf.eos.density(p.P[i]) / mf.rho0;
+          ratio += kv.value(q, (p.x[i] - p.x[j]).squaredNorm()) * mf.eos.density(p.P[i]) / mf.rho0;
         }
         p.rho[i] = mi.rho0 * std::max(1.0, ratio / den);
       }

@@ -8,6 +8,14 @@
 
 #include "solver/types.hpp"
 
+// Forces inlining of the small per-pair accessors into the pair loops (GCC's heuristics gave
+// up on them in the larger loops, a call per pair).
+#if defined(__GNUC__)
+#define RHEO_INLINE inline __attribute__((always_inline))
+#else
+#define RHEO_INLINE inline __attribute__((always_inline))
+#endif
+
 namespace rheo {
 
 template <int D>

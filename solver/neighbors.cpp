@@ -161,27 +161,6 @@ void NeighborList::build(const Particles& p, double cutoff, double support) {
   compact(p, support);
 }
 
-void NeighborList::compact(const Particles& p, double support) {
-  const std::size_t n = cand_offset_.empty() ? 0 : cand_offset_.size() - 1;
-  const double r2 = support * support;
-  values_ready_ = false;
-  end_.resize(n);
-  j_.resize(cand_j_.size());
-  std::size_t pairs = 0;
-#pragma omp parallel for schedule(static) reduction(+ : pairs)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec xi = p.x[i];
-    std::size_t out = cand_offset_[i];
-    // Every candidate is written; the slot advances only for one inside the support.
-    for (std::size_t k = cand_offset_[i]; k < cand_offset_[i + 1]; ++k) {
-      const std::uint32_t j = cand_j_[k];
-      j_[out] = j;
-      out += (xi - p.x[j]).squaredNorm() < r2;
-    }
-    end_[i] = out;
-    pairs += out - cand_offset_[i];
-  }
-  pairs_ = pairs;
-}
+void NeighborList::compact(const Particles& p, double support) { compact(p, support, NoPairValues{}); }
 
 }  // namespace rheo

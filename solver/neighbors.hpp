@@ -7,6 +7,7 @@
 // another rank once the domain is decomposed.
 #include <array>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "solver/particles.hpp"
@@ -51,6 +52,10 @@ class NeighborList {
   void build(const Particles& p, double cutoff, double support);
   // Refilters the candidates to the pairs now closer than `support` (positions have moved).
   void compact(const Particles& p, double support);
+  // The same, storing f's values for the pairs kept (as store_pair_values does), from the
+  // distances the refilter computes anyway.
+  template <class F>
+  void compact(const Particles& p, double support, F&& f);
   // Single-radius build (no skin), for tests and tools.
   void build(const Particles& p, double cutoff) { build(p, cutoff, cutoff); }
 
@@ -62,21 +67,25 @@ class NeighborList {
   std::size_t pairs() const { return pairs_; }
   std::size_t bytes() const {
     return (end_.capacity() + cand_offset_.capacity()) * sizeof(std::size_t) +
-           (j_.capacity() + cand_j_.capacity() + value_.capacity()) * 4;
+           (j_.capacity() + cand_j_.capacity() + factor_.capacity() + value_.capacity()) * 4;
   }
 
-  // A value of each listed pair's distance stored in the pair's slot, f(r2, out, n) filling
-  // out[k] from r2[k] = |x_ij|^2 for one particle's n pairs: the kernel's
-  // gradient factor dW/dr / r (physics/rk.hpp, KernelGradient), computed once after the lists
-  // are refiltered and read by every pair pass at these positions (the pre-force and force
-  // passes, and the next step's passes at the drift) instead of a square root, a kernel and a
-  // division per pair per pass. Stored in single precision (4 bytes a slot; relative error
-  // 6e-8, the same for (i, j) and (j, i), so pair forces stay antisymmetric). build and compact
-  // discard the values; a pass that finds none computes the kernel itself.
+  // Kernel values of each listed pair, stored in the pair's slot once after the lists are
+  // refiltered and read by every pair pass at these positions (the pre-force and force passes,
+  // and the next step's passes at the drift) instead of a square root and a kernel per pair per
+  // pass: the gradient factor dW/dr / r always, the kernel W itself when keep_kernel_values(true)
+  // (scenes whose passes read W: reproducing kernels, shifting). f(r2, factor, value, n) fills
+  // factor[k] and, unless value is null, value[k] from r2[k] = |x_ij|^2 for one particle's n
+  // pairs (Kernel::pair_values). Single precision: 4 bytes a slot each, relative error 6e-8, the
+  // same for (i, j) and (j, i), so pair forces stay antisymmetric. build and compact without f
+  // discard them; a pass that finds none computes the kernel itself (KernelGradient).
   template <class F>
   void store_pair_values(const Particles& p, F&& f);
+  void keep_kernel_values(bool on) { keep_values_ = on; }
   bool has_pair_values() const { return values_ready_; }
-  float pair_value(std::size_t k) const { return value_[k]; }
+  bool has_kernel_values() const { return values_ready_ && keep_values_; }
+  float kernel_factor(std::size_t k) const { return factor_[k]; }
+  float kernel_value(std::size_t k) const { return value_[k]; }
 
   // Permutation that sorts owned particles by cell (stable), for cache locality.
   static std::vector<std::size_t> cell_order(const Particles& p, double cell_size);
@@ -84,14 +93,58 @@ class NeighborList {
  private:
   std::vector<std::size_t> end_, cand_offset_;
   std::vector<std::uint32_t> j_, cand_j_;
-  std::vector<float> value_;
-  bool values_ready_ = false;
+  void resize_values() {
+    factor_.resize(j_.size());
+    if (keep_values_) value_.resize(j_.size());
+    else std::vector<float>().swap(value_);
+  }
+  std::vector<float> factor_, value_;
+  bool keep_values_ = false, values_ready_ = false;
   std::size_t pairs_ = 0;
 };
 
+struct NoPairValues {
+  void operator()(const double*, float*, float*, std::size_t) const {}
+};
+
+template <class F>
+void NeighborList::compact(const Particles& p, double support, F&& f) {
+  constexpr bool values = !std::is_same_v<std::decay_t<F>, NoPairValues>;
+  const std::size_t n = cand_offset_.empty() ? 0 : cand_offset_.size() - 1;
+  const double r2_max = support * support;
+  end_.resize(n);
+  j_.resize(cand_j_.size());
+  if constexpr (values) resize_values();
+  std::size_t pairs = 0;
+#pragma omp parallel reduction(+ : pairs)
+  {
+    std::vector<double> r2;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec xi = p.x[i];
+      const std::size_t b = cand_offset_[i];
+      if constexpr (values) r2.resize(cand_offset_[i + 1] - b);
+      std::size_t out = b;
+      // Every candidate is written; the slot advances only for one inside the support.
+      for (std::size_t k = b; k < cand_offset_[i + 1]; ++k) {
+        const std::uint32_t j = cand_j_[k];
+        const double d2 = (xi - p.x[j]).squaredNorm();
+        j_[out] = j;
+        if constexpr (values) r2[out - b] = d2;
+        out += d2 < r2_max;
+      }
+      end_[i] = out;
+      pairs += out - b;
+      if constexpr (values) f(r2.data(), factor_.data() + b, keep_values_ ? value_.data() + b : nullptr, out - b);
+    }
+  }
+  pairs_ = pairs;
+  values_ready_ = values;
+}
+
 template <class F>
 void NeighborList::store_pair_values(const Particles& p, F&& f) {
-  value_.resize(j_.size());
+  resize_values();
   const auto n = static_cast<std::ptrdiff_t>(end_.size());
 #pragma omp parallel
   {
@@ -105,7 +158,7 @@ void NeighborList::store_pair_values(const Particles& p, F&& f) {
       const std::size_t b = cand_offset_[i], m = end_[i] - b;
       r2.resize(m);
       for (std::size_t k = 0; k < m; ++k) r2[k] = (xi - p.x[j_[b + k]]).squaredNorm();
-      f(r2.data(), value_.data() + b, m);
+      f(r2.data(), factor_.data() + b, keep_values_ ? value_.data() + b : nullptr, m);
     }
   }
   values_ready_ = true;

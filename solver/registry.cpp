@@ -138,6 +138,9 @@ std::unique_ptr<Simulation> make_simulation(const Scene& sc) {
   st.domain = sc.domain;
   st.kernel = Kernel(sc.kernel_base, sc.dim, sc.support_radius);
   st.rk_order = sc.rk_order;
+  // The pair passes of reproducing kernels and shifting read W itself: the lists keep it per
+  // pair (4 bytes a slot) next to dW/dr / r.
+  st.neighbors.keep_kernel_values(sc.rk_order >= 0 || sc.effects.shifting);
   st.materials = sc.materials;
   st.body_acceleration.assign(sc.materials.size(), Vec::Zero());
   for (const auto& bf : sc.effects.body_forces)

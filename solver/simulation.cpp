@@ -88,8 +88,8 @@ void Simulation::rebuild_neighbors(bool force) {
     for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, (p.x[i] - x_at_build_[i]).squaredNorm());
     if (4.0 * max2 < skin * skin) {
       refresh_halo();  // same images, current positions and fields
-      st_.neighbors.compact(p, h);  // the pairs within the support now, from the candidates
-      store_kernel_factors();
+      // The pairs within the support now, from the candidates, with their kernel factors.
+      st_.neighbors.compact(p, h, kernel_factors());
       return;
     }
   }
@@ -104,11 +104,12 @@ void Simulation::rebuild_neighbors(bool force) {
   x_at_build_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_local));
 }
 
-void Simulation::store_kernel_factors() {
+std::function<void(const double*, float*, float*, std::size_t)> Simulation::kernel_factors() const {
   const Kernel& k = st_.kernel;
-  st_.neighbors.store_pair_values(
-      st_.p, [&k](const double* r2, float* out, std::size_t n) { k.gradient_factors(r2, out, n); });
+  return [&k](const double* r2, float* factor, float* value, std::size_t n) { k.pair_values(r2, factor, value, n); };
 }
+
+void Simulation::store_kernel_factors() { st_.neighbors.store_pair_values(st_.p, kernel_factors()); }
 
 void Simulation::build_lists() {
   const double h = st_.kernel.support();
@@ -163,8 +164,7 @@ void Simulation::resume(const RunState& rs) {
     build_lists();
     std::copy(now.begin(), now.end(), p.x.begin());
     refresh_halo();
-    st_.neighbors.compact(p, st_.kernel.support());
-    store_kernel_factors();
+    st_.neighbors.compact(p, st_.kernel.support(), kernel_factors());
     x_at_build_ = exact ? rs.x_at_build : std::vector<Vec>(now.begin(), now.end());
   }
   for (std::size_t k = 0; k < effects_.size(); ++k) {

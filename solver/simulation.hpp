@@ -1,6 +1,7 @@
 #pragma once
 // The time step, written once (MODEL.md section 10): velocity Verlet, kick-drift-kick, composed
 // of the stages that the scene's effects join. A stage nobody joins is skipped.
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -101,6 +102,7 @@ class Simulation {
   void build_lists();
   // The kernel-gradient factor of every listed pair, for the pair passes (NeighborList::store_pair_values).
   void store_kernel_factors();
+  std::function<void(const double*, float*, float*, std::size_t)> kernel_factors() const;
   void compute_forces();
   void choose_dt();
   void refresh_halo();

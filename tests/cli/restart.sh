@@ -37,9 +37,10 @@ wait_for_checkpoint() {  # wait_for_checkpoint DIR PID
 
 for scene in dam_break taylor_green melt; do
   echo "== $scene"
-  # Long enough that the run is still going 0.3 s after its first checkpoint (at 0.3 s wall):
-  # on 2 threads here the dam break runs about 800 steps/s and Taylor-Green about 450.
-  case $scene in dam_break) steps=3000 ;; taylor_green) steps=1200 ;; *) steps=400 ;; esac
+  # Long enough that the run is still going 0.3 s after its first checkpoint (at 0.3 s wall),
+  # with a margin of about 3: on 2 threads here the dam break runs up to about 2500 steps/s,
+  # Taylor-Green about 1000 and the melt about 250.
+  case $scene in dam_break) steps=8000 ;; taylor_green) steps=3000 ;; *) steps=800 ;; esac
   opts=(--set time.steps=$steps --set output.every_steps=$((steps / 10)) --set output.checkpoint.every_time=-1
         --set output.checkpoint.every_wall=0.3 --threads 2 -q)
   "$rheo" run "$configs/$scene.yaml" -o "$scene.ref" "${opts[@]}" || fail "$scene reference run"

@@ -38,8 +38,8 @@ TEST(Thermal, PairConductivityMeans) {
   EXPECT_DOUBLE_EQ(formula::pair_conductivity(1.0, 3.0, true), 3.0);  // 2 x harmonic mean 1.5
   EXPECT_DOUBLE_EQ(formula::pair_conductivity(0.0, 3.0, true), 0.0);
   // Antisymmetric flow: what i gains, j loses.
-  const double q_ij = formula::heat_flow(0.7, 1.1, 2.0, 3.0, 5.0, -0.2, 0.9);
-  const double q_ji = formula::heat_flow(1.1, 0.7, 2.0, 5.0, 3.0, -0.2, 0.9);
+  const double q_ij = formula::heat_flow(0.7, 1.1, 2.0, 3.0, 5.0, -0.2 / 0.9);
+  const double q_ji = formula::heat_flow(1.1, 0.7, 2.0, 5.0, 3.0, -0.2 / 0.9);
   EXPECT_GT(q_ij, 0.0);
   EXPECT_DOUBLE_EQ(q_ij, -q_ji);
 }
