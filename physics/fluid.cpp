@@ -30,8 +30,8 @@ class ContinuityRate {
         grho_i_(antuono ? head<D>(st.p.grad_rho[i]) : V::Zero()) {}
 
   // Pair (i, j) in list slot `slot`, r2 = |x_ij|^2, g = grad W_ij.
-  void add(const State& st, std::size_t i, std::uint32_t j, std::size_t slot, const V& xij, double r2,
-           const V& g, double Vj, const V& v_i, const V& v_j) {
+  RHEO_INLINE void add(const State& st, std::size_t i, std::uint32_t j, std::size_t slot, const V& xij,
+                       double r2, const V& g, double Vj, const V& v_i, const V& v_j) {
     const Particles& p = st.p;
     div_v_ += Vj * (v_j - v_i).dot(g);
     // Diffusion only between particles of one material: across an interface between two

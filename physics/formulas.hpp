@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/dim.hpp"
 #include "solver/types.hpp"
 
 namespace rheo::formula {
@@ -17,7 +18,7 @@ inline double interface_distance(double chi, double h) { return 2.0 * h * (chi -
 // effective wall: Poiseuille L2 error 7.1 % with the cap, 0.84 % without (15 across).
 // (Templated on the vector type: the pair loops use 2- or 3-component vectors.)
 template <class V>
-inline V ghost_velocity(const V& v_s, const V& v_f, double chi_s, double chi_f, double h) {
+RHEO_INLINE V ghost_velocity(const V& v_s, const V& v_f, double chi_s, double chi_f, double h) {
   const double d_s = std::max(0.0, interface_distance(chi_s, h));
   const double d_f = std::max(std::sqrt(3.0) * h / 12.0, interface_distance(chi_f, h));
   return v_s + (d_s / d_f) * (v_s - v_f);
@@ -26,7 +27,7 @@ inline V ghost_velocity(const V& v_s, const V& v_f, double chi_s, double chi_f, 
 // Artificial viscosity pressure term q (MODEL.md section 6), with the velocity difference
 // reconstructed to the pair midpoint. Returns q, to be multiplied by (rho_i + rho_j).
 template <class V>
-inline double artificial_viscosity_q(const V& u_tilde, const V& xij, double r2, double hh,
+RHEO_INLINE double artificial_viscosity_q(const V& u_tilde, const V& xij, double r2, double hh,
                                      double c_mean, double zeta) {
   // min(0, t) without a branch (exactly: (t - |t|)/2 is t or 0 with no rounding); approaching
   // and receding pairs are mixed about evenly, so a branch here is mispredicted half the time.
@@ -38,7 +39,7 @@ inline double artificial_viscosity_q(const V& u_tilde, const V& xij, double r2, 
 // Morris et al. 1997 viscous force factor: 2 eta V_i V_j (x_ij . grad W)/r^2, times v_ij
 // (r2 = r^2).
 template <class V>
-inline double morris_factor(double eta, double Vi, double Vj, const V& xij, const V& gW,
+RHEO_INLINE double morris_factor(double eta, double Vi, double Vj, const V& xij, const V& gW,
                             double r2) {
   return 2.0 * eta * Vi * Vj * xij.dot(gW) / r2;
 }

@@ -40,8 +40,8 @@ class DensityGradientSum {
   // material is left out, and a wall neighbour's density is taken in i's units,
   // rho0_i rho_j / rho0_j (walls get their density from their own material's law). A single
   // fluid whose walls share its rest density gets the plain difference.
-  void add(const State& st, std::size_t i, std::uint32_t j, bool fluid_j, const V& xij, const V& g,
-           double Vj) {
+  RHEO_INLINE void add(const State& st, std::size_t i, std::uint32_t j, bool fluid_j, const V& xij,
+                       const V& g, double Vj) {
     const Particles& p = st.p;
     if (fluid_j && p.material[j] != p.material[i]) return;
     const double rho0_j = st.rho0(j);

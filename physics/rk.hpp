@@ -93,7 +93,7 @@ class KernelGradient {
     }
     const double inv_h = 1.0 / k_.support();
     double H[10];
-    const int nb = rk_basis<D>(order_, xij * inv_h, H);
+    const int nb = rk_basis<D>(order_, xij * inv_h, H);  // fills H[0 .. nb-1]
     VecD<D> g;
     for (int a = 0; a < D; ++a) {
       double s = 0.0;

@@ -23,6 +23,9 @@ void Halo::build(Particles& p, const Domain& domain, double cutoff) {
   for (std::size_t i = 0; i < p.n_local; ++i) domain.wrap(p.x[i]);
   src_.clear();
   shift_.clear();
+  bool any_periodic = false;
+  for (int a = 0; a < domain.dim; ++a) any_periodic = any_periodic || domain.periodic(a);
+  if (!any_periodic) return;
   // Axis by axis, images of images included, so edges and corners get their copies.
   std::vector<Vec> pos(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_local));
   std::vector<std::size_t> origin(p.n_local);
