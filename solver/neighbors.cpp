@@ -155,7 +155,7 @@ void NeighborList::build(const Particles& p, double cutoff, double support) {
     cand_offset_[i + 1] = c;
   }
   std::partial_sum(cand_offset_.begin(), cand_offset_.end(), cand_offset_.begin());
-  cand_j_.resize(cand_offset_[n]);
+  fit(cand_j_, cand_offset_[n]);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = cand_offset_[i];

@@ -5,6 +5,7 @@
 // a periodic face gets an image on the other side, stored after the owned particles. Pair loops
 // then never think about periodicity, and the same mechanism will carry particles owned by
 // another rank once the domain is decomposed.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <type_traits>
@@ -43,9 +44,10 @@ class Halo {
 
 // Neighbour lists of owned particles: the neighbours of i are j[begin(i)] .. j[end(i) - 1], in a
 // fixed order (cells scanned in index order, particles in storage order), so the sums built
-// from them do not depend on the thread count. The list of i lives in the slots of its
-// candidates (begin(i) is the candidates' offset), so a refilter is one pass that writes in
-// place, with no count pass and no prefix sum.
+// from them do not depend on the thread count. The lists are packed (one slot per pair, not per
+// candidate): a refilter counts each particle's pairs, sums the counts, then writes; the
+// packing keeps the lists and the kernel values stored with them within the memory budget in
+// 3D, where the candidates within h + skin outnumber the pairs by half.
 class NeighborList {
  public:
   // Builds the candidate list within `cutoff` (support + skin) and the list within `support`.
@@ -59,14 +61,14 @@ class NeighborList {
   // Single-radius build (no skin), for tests and tools.
   void build(const Particles& p, double cutoff) { build(p, cutoff, cutoff); }
 
-  std::size_t begin(std::size_t i) const { return cand_offset_[i]; }
-  std::size_t end(std::size_t i) const { return end_[i]; }
+  std::size_t begin(std::size_t i) const { return offset_[i]; }
+  std::size_t end(std::size_t i) const { return offset_[i + 1]; }
   std::uint32_t operator[](std::size_t k) const { return j_[k]; }
-  std::size_t count(std::size_t i) const { return end_[i] - cand_offset_[i]; }
+  std::size_t count(std::size_t i) const { return offset_[i + 1] - offset_[i]; }
 
-  std::size_t pairs() const { return pairs_; }
+  std::size_t pairs() const { return offset_.empty() ? 0 : offset_.back(); }
   std::size_t bytes() const {
-    return (end_.capacity() + cand_offset_.capacity()) * sizeof(std::size_t) +
+    return (offset_.capacity() + cand_offset_.capacity()) * sizeof(std::size_t) +
            (j_.capacity() + cand_j_.capacity() + factor_.capacity() + value_.capacity()) * 4;
   }
 
@@ -91,16 +93,22 @@ class NeighborList {
   static std::vector<std::size_t> cell_order(const Particles& p, double cell_size);
 
  private:
-  std::vector<std::size_t> end_, cand_offset_;
+  std::vector<std::size_t> offset_, cand_offset_;
   std::vector<std::uint32_t> j_, cand_j_;
+  // Resizes to `size`, growing the capacity by 5 % beyond it when it must grow (the pair count
+  // moves a little every step; the default doubling would hold up to twice the memory).
+  template <class T>
+  static void fit(std::vector<T>& v, std::size_t size) {
+    if (size > v.capacity()) v.reserve(size + size / 20);
+    v.resize(size);
+  }
   void resize_values() {
-    factor_.resize(j_.size());
-    if (keep_values_) value_.resize(j_.size());
+    fit(factor_, j_.size());
+    if (keep_values_) fit(value_, j_.size());
     else std::vector<float>().swap(value_);
   }
   std::vector<float> factor_, value_;
   bool keep_values_ = false, values_ready_ = false;
-  std::size_t pairs_ = 0;
 };
 
 struct NoPairValues {
@@ -112,40 +120,50 @@ void NeighborList::compact(const Particles& p, double support, F&& f) {
   constexpr bool values = !std::is_same_v<std::decay_t<F>, NoPairValues>;
   const std::size_t n = cand_offset_.empty() ? 0 : cand_offset_.size() - 1;
   const double r2_max = support * support;
-  end_.resize(n);
-  j_.resize(cand_j_.size());
+  const auto nn = static_cast<std::ptrdiff_t>(n);
+  offset_.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const Vec xi = p.x[i];
+    std::size_t c = 0;
+    for (std::size_t k = cand_offset_[i]; k < cand_offset_[i + 1]; ++k) c += (xi - p.x[cand_j_[k]]).squaredNorm() < r2_max;
+    offset_[i + 1] = c;
+  }
+  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+  fit(j_, offset_[n]);
   if constexpr (values) resize_values();
-  std::size_t pairs = 0;
-#pragma omp parallel reduction(+ : pairs)
+#pragma omp parallel
   {
+    std::vector<std::uint32_t> js;
     std::vector<double> r2;
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
       const Vec xi = p.x[i];
-      const std::size_t b = cand_offset_[i];
-      if constexpr (values) r2.resize(cand_offset_[i + 1] - b);
-      std::size_t out = b;
+      const std::size_t b = cand_offset_[i], m = cand_offset_[i + 1] - b;
+      js.resize(m);
+      r2.resize(m);
+      std::size_t out = 0;
       // Every candidate is written; the slot advances only for one inside the support.
-      for (std::size_t k = b; k < cand_offset_[i + 1]; ++k) {
-        const std::uint32_t j = cand_j_[k];
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t j = cand_j_[b + k];
         const double d2 = (xi - p.x[j]).squaredNorm();
-        j_[out] = j;
-        if constexpr (values) r2[out - b] = d2;
+        js[out] = j;
+        r2[out] = d2;
         out += d2 < r2_max;
       }
-      end_[i] = out;
-      pairs += out - b;
-      if constexpr (values) f(r2.data(), factor_.data() + b, keep_values_ ? value_.data() + b : nullptr, out - b);
+      std::copy(js.begin(), js.begin() + static_cast<std::ptrdiff_t>(out), j_.begin() + static_cast<std::ptrdiff_t>(offset_[i]));
+      if constexpr (values) f(r2.data(), factor_.data() + offset_[i], keep_values_ ? value_.data() + offset_[i] : nullptr, out);
     }
   }
-  pairs_ = pairs;
   values_ready_ = values;
 }
 
 template <class F>
 void NeighborList::store_pair_values(const Particles& p, F&& f) {
   resize_values();
-  const auto n = static_cast<std::ptrdiff_t>(end_.size());
+  const auto n = static_cast<std::ptrdiff_t>(offset_.empty() ? 0 : offset_.size() - 1);
 #pragma omp parallel
   {
     // The squared distances of i's pairs first (gathers), then f over them, a loop without
@@ -155,7 +173,7 @@ void NeighborList::store_pair_values(const Particles& p, F&& f) {
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       const Vec xi = p.x[i];
-      const std::size_t b = cand_offset_[i], m = end_[i] - b;
+      const std::size_t b = offset_[i], m = offset_[i + 1] - b;
       r2.resize(m);
       for (std::size_t k = 0; k < m; ++k) r2[k] = (xi - p.x[j_[b + k]]).squaredNorm();
       f(r2.data(), factor_.data() + b, keep_values_ ? value_.data() + b : nullptr, m);
