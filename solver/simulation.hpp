@@ -89,6 +89,8 @@ class Simulation {
   // Neighbour-list entries (ordered pairs within the support) summed over this process's steps.
   double pair_steps() const { return pair_steps_; }
   int neighbor_builds() const { return builds_; }
+  // What the lists store per pair for this scene's kernel (NeighborList::store_pair_values).
+  std::function<void(const double*, float*, float*, std::size_t)> kernel_factors() const;
 
   // Throws NumericalFailure naming step, particle id and quantity if the state is unhealthy.
   void check_health() const;
@@ -102,7 +104,6 @@ class Simulation {
   void build_lists();
   // The kernel-gradient factor of every listed pair, for the pair passes (NeighborList::store_pair_values).
   void store_kernel_factors();
-  std::function<void(const double*, float*, float*, std::size_t)> kernel_factors() const;
   void compute_forces();
   void choose_dt();
   void refresh_halo();

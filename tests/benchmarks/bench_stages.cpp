@@ -59,6 +59,7 @@ void neighbor_build(benchmark::State& bs, const std::string& scene) {
   for (auto _ : bs) {
     st.halo.build(st.p, st.domain, cutoff);
     st.neighbors.build(st.p, cutoff, h);
+    st.neighbors.store_pair_values(st.p, prep.sim->kernel_factors());
   }
   report(bs, prep, true);
 }
@@ -67,7 +68,9 @@ void neighbor_refilter(benchmark::State& bs, const std::string& scene) {
   Prepared& prep = prepared(scene);
   State& st = prep.sim->state();
   const double h = st.kernel.support();
-  for (auto _ : bs) st.neighbors.compact(st.p, h);
+  // With the kernel values, as in a step (the stage benchmarks after it read them).
+  const auto values = prep.sim->kernel_factors();
+  for (auto _ : bs) st.neighbors.compact(st.p, h, values);
   report(bs, prep, true);
 }
 
