@@ -36,7 +36,7 @@ class Kernel {
   // factor[k] = dW/dr / r and, unless value is null, value[k] = W at r = sqrt(r2[k]), for
   // 0 < r < h and k < n (NeighborList::store_pair_values): one loop per kernel form, so the
   // compiler vectorises them (branch-free polynomials).
-  void pair_values(const double* __restrict r2, float* __restrict factor, float* __restrict value,
+  void pair_values(const double* __restrict r2, float* __restrict factor, double* __restrict value,
                    std::size_t n) const {
     const double ih = inv_h_, sg = sigma_;
     if (base_ == KernelBase::quintic) {
@@ -45,7 +45,7 @@ class Kernel {
         factor[k] = static_cast<float>(3.0 * ih * sg * quintic_dw(3.0 * r * ih) / r);
       }
       if (value)
-        for (std::size_t k = 0; k < n; ++k) value[k] = static_cast<float>(sg * quintic_w(3.0 * std::sqrt(r2[k]) * ih));
+        for (std::size_t k = 0; k < n; ++k) value[k] = sg * quintic_w(3.0 * std::sqrt(r2[k]) * ih);
       return;
     }
     for (std::size_t k = 0; k < n; ++k) {
@@ -53,7 +53,7 @@ class Kernel {
       factor[k] = static_cast<float>(sg * ih * wendland_dw(r * ih) / r);
     }
     if (value)
-      for (std::size_t k = 0; k < n; ++k) value[k] = static_cast<float>(sg * wendland_w(std::sqrt(r2[k]) * ih));
+      for (std::size_t k = 0; k < n; ++k) value[k] = sg * wendland_w(std::sqrt(r2[k]) * ih);
   }
 
   // max(x, 0) without a branch, exactly: (x + |x|)/2 is x or 0 with no rounding.

@@ -69,7 +69,7 @@ class NeighborList {
   std::size_t pairs() const { return offset_.empty() ? 0 : offset_.back(); }
   std::size_t bytes() const {
     return (offset_.capacity() + cand_offset_.capacity()) * sizeof(std::size_t) +
-           (j_.capacity() + cand_j_.capacity() + factor_.capacity() + value_.capacity()) * 4;
+           (j_.capacity() + cand_j_.capacity() + factor_.capacity()) * 4 + value_.capacity() * 8;
   }
 
   // Kernel values of each listed pair, stored in the pair's slot once after the lists are
@@ -78,8 +78,10 @@ class NeighborList {
   // pass: the gradient factor dW/dr / r always, the kernel W itself when keep_kernel_values(true)
   // (scenes whose passes read W: reproducing kernels, shifting). f(r2, factor, value, n) fills
   // factor[k] and, unless value is null, value[k] from r2[k] = |x_ij|^2 for one particle's n
-  // pairs (Kernel::pair_values). Single precision: 4 bytes a slot each, relative error 6e-8, the
-  // same for (i, j) and (j, i), so pair forces stay antisymmetric. build and compact without f
+  // pairs (Kernel::pair_values). The factor in single precision (4 bytes a slot, relative error
+  // 6e-8, the same for (i, j) and (j, i), so pair forces stay antisymmetric), W in double: W in
+  // single precision as well moved the PySPH Taylor-Green's L1 speed error at t = 2 from 0.65 %
+  // to 0.82 % (RK1 moments and gradients are built from W; the factor alone in single: 0.72 %). build and compact without f
   // discard them; a pass that finds none computes the kernel itself (KernelGradient).
   template <class F>
   void store_pair_values(const Particles& p, F&& f);
@@ -87,7 +89,7 @@ class NeighborList {
   bool has_pair_values() const { return values_ready_; }
   bool has_kernel_values() const { return values_ready_ && keep_values_; }
   float kernel_factor(std::size_t k) const { return factor_[k]; }
-  float kernel_value(std::size_t k) const { return value_[k]; }
+  double kernel_value(std::size_t k) const { return value_[k]; }
 
   // Permutation that sorts owned particles by cell (stable), for cache locality.
   static std::vector<std::size_t> cell_order(const Particles& p, double cell_size);
@@ -105,14 +107,15 @@ class NeighborList {
   void resize_values() {
     fit(factor_, j_.size());
     if (keep_values_) fit(value_, j_.size());
-    else std::vector<float>().swap(value_);
+    else std::vector<double>().swap(value_);
   }
-  std::vector<float> factor_, value_;
+  std::vector<float> factor_;
+  std::vector<double> value_;
   bool keep_values_ = false, values_ready_ = false;
 };
 
 struct NoPairValues {
-  void operator()(const double*, float*, float*, std::size_t) const {}
+  void operator()(const double*, float*, double*, std::size_t) const {}
 };
 
 template <class F>

@@ -104,9 +104,9 @@ void Simulation::rebuild_neighbors(bool force) {
   x_at_build_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_local));
 }
 
-std::function<void(const double*, float*, float*, std::size_t)> Simulation::kernel_factors() const {
+std::function<void(const double*, float*, double*, std::size_t)> Simulation::kernel_factors() const {
   const Kernel& k = st_.kernel;
-  return [&k](const double* r2, float* factor, float* value, std::size_t n) { k.pair_values(r2, factor, value, n); };
+  return [&k](const double* r2, float* factor, double* value, std::size_t n) { k.pair_values(r2, factor, value, n); };
 }
 
 void Simulation::store_kernel_factors() { st_.neighbors.store_pair_values(st_.p, kernel_factors()); }

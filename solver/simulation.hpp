@@ -90,7 +90,7 @@ class Simulation {
   double pair_steps() const { return pair_steps_; }
   int neighbor_builds() const { return builds_; }
   // What the lists store per pair for this scene's kernel (NeighborList::store_pair_values).
-  std::function<void(const double*, float*, float*, std::size_t)> kernel_factors() const;
+  std::function<void(const double*, float*, double*, std::size_t)> kernel_factors() const;
 
   // Throws NumericalFailure naming step, particle id and quantity if the state is unhealthy.
   void check_health() const;
