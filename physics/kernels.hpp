@@ -34,7 +34,7 @@ class Kernel {
   }
 
   // factor[k] = dW/dr / r and, unless value is null, value[k] = W at r = sqrt(r2[k]), for
-  // 0 < r < h and k < n (NeighborList::store_pair_values): one loop per kernel form, so the
+  // 0 < r < h and k < n (NeighborList::compact): one loop per kernel form, so the
   // compiler vectorises them (branch-free polynomials).
   void pair_values(const double* __restrict r2, float* __restrict factor, double* __restrict value,
                    std::size_t n) const {

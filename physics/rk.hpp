@@ -40,7 +40,7 @@ class KernelGradient {
         values_(list && list->has_kernel_values() ? list : nullptr) {}
 
   // The plain kernel's dW/dr / r and W for the pair in neighbour-list slot `slot` at squared
-  // distance r2 (0 < r2 < h^2): what the list stored for it (NeighborList::store_pair_values),
+  // distance r2 (0 < r2 < h^2): what the list stored for it (NeighborList::compact),
   // or computed.
   RHEO_INLINE double factor(std::size_t slot, double r2) const {
     if (factors_) return factors_->kernel_factor(slot);

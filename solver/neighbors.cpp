@@ -99,6 +99,11 @@ std::vector<std::size_t> NeighborList::cell_order(const Particles& p, double cel
 }
 
 void NeighborList::build(const Particles& p, double cutoff, double support) {
+  build_candidates(p, cutoff);
+  compact(p, support);
+}
+
+void NeighborList::build_candidates(const Particles& p, double cutoff) {
   const int dim = p.dim;
   const CellGrid g = make_grid(p, cutoff);
   const std::size_t n_all = p.size(), n = p.n_local;
@@ -161,7 +166,6 @@ void NeighborList::build(const Particles& p, double cutoff, double support) {
     std::size_t k = cand_offset_[i];
     visit(i, [&](std::uint32_t j) { cand_j_[k++] = j; });
   }
-  compact(p, support);
 }
 
 void NeighborList::compact(const Particles& p, double support) { compact(p, support, NoPairValues{}); }

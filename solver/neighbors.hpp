@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "solver/particles.hpp"
@@ -54,8 +55,13 @@ class NeighborList {
   void build(const Particles& p, double cutoff, double support);
   // Refilters the candidates to the pairs now closer than `support` (positions have moved).
   void compact(const Particles& p, double support);
-  // The same, storing f's values for the pairs kept (as store_pair_values does), from the
-  // distances the refilter computes anyway.
+  // The same two, storing f's kernel values for the pairs kept (below), from the distances the
+  // refilter computes anyway.
+  template <class F>
+  void build(const Particles& p, double cutoff, double support, F&& f) {
+    build_candidates(p, cutoff);
+    compact(p, support, std::forward<F>(f));
+  }
   template <class F>
   void compact(const Particles& p, double support, F&& f);
   // Single-radius build (no skin), for tests and tools.
@@ -72,8 +78,8 @@ class NeighborList {
            (j_.capacity() + cand_j_.capacity() + factor_.capacity()) * 4 + value_.capacity() * 8;
   }
 
-  // Kernel values of each listed pair, stored in the pair's slot once after the lists are
-  // refiltered and read by every pair pass at these positions (the pre-force and force passes,
+  // Kernel values of each listed pair, stored in the pair's slot when the lists are built or
+  // refiltered with f, and read by every pair pass at these positions (the pre-force and force passes,
   // and the next step's passes at the drift) instead of a square root and a kernel per pair per
   // pass: the gradient factor dW/dr / r always, the kernel W itself when keep_kernel_values(true)
   // (scenes whose passes read W: reproducing kernels, shifting). f(r2, factor, value, n) fills
@@ -81,10 +87,9 @@ class NeighborList {
   // pairs (Kernel::pair_values). The factor in single precision (4 bytes a slot, relative error
   // 6e-8, the same for (i, j) and (j, i), so pair forces stay antisymmetric), W in double: W in
   // single precision as well moved the PySPH Taylor-Green's L1 speed error at t = 2 from 0.65 %
-  // to 0.82 % (RK1 moments and gradients are built from W; the factor alone in single: 0.72 %). build and compact without f
-  // discard them; a pass that finds none computes the kernel itself (KernelGradient).
-  template <class F>
-  void store_pair_values(const Particles& p, F&& f);
+  // to 0.82 % (RK1 moments and gradients are built from W; the factor alone in single: 0.72 %).
+  // build and compact without f discard them; a pass that finds none computes the kernel
+  // itself (KernelGradient).
   void keep_kernel_values(bool on) { keep_values_ = on; }
   bool has_pair_values() const { return values_ready_; }
   bool has_kernel_values() const { return values_ready_ && keep_values_; }
@@ -104,6 +109,7 @@ class NeighborList {
     if (size > v.capacity()) v.reserve(size + size / 20);
     v.resize(size);
   }
+  void build_candidates(const Particles& p, double cutoff);
   void resize_values() {
     fit(factor_, j_.size());
     if (keep_values_) fit(value_, j_.size());
@@ -161,28 +167,6 @@ void NeighborList::compact(const Particles& p, double support, F&& f) {
     }
   }
   values_ready_ = values;
-}
-
-template <class F>
-void NeighborList::store_pair_values(const Particles& p, F&& f) {
-  resize_values();
-  const auto n = static_cast<std::ptrdiff_t>(offset_.empty() ? 0 : offset_.size() - 1);
-#pragma omp parallel
-  {
-    // The squared distances of i's pairs first (gathers), then f over them, a loop without
-    // loads from other particles that the compiler can vectorise.
-    std::vector<double> r2;
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-      const auto i = static_cast<std::size_t>(ii);
-      const Vec xi = p.x[i];
-      const std::size_t b = offset_[i], m = offset_[i + 1] - b;
-      r2.resize(m);
-      for (std::size_t k = 0; k < m; ++k) r2[k] = (xi - p.x[j_[b + k]]).squaredNorm();
-      f(r2.data(), factor_.data() + b, keep_values_ ? value_.data() + b : nullptr, m);
-    }
-  }
-  values_ready_ = true;
 }
 
 }  // namespace rheo

@@ -100,7 +100,6 @@ void Simulation::rebuild_neighbors(bool force) {
   }
   ++builds_;
   build_lists();
-  store_kernel_factors();
   x_at_build_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_local));
 }
 
@@ -109,13 +108,11 @@ std::function<void(const double*, float*, double*, std::size_t)> Simulation::ker
   return [&k](const double* r2, float* factor, double* value, std::size_t n) { k.pair_values(r2, factor, value, n); };
 }
 
-void Simulation::store_kernel_factors() { st_.neighbors.store_pair_values(st_.p, kernel_factors()); }
-
 void Simulation::build_lists() {
   const double h = st_.kernel.support();
   const double cutoff = h + numerics_.neighbor_skin * h;
   st_.halo.build(st_.p, st_.domain, cutoff);
-  st_.neighbors.build(st_.p, cutoff, h);
+  st_.neighbors.build(st_.p, cutoff, h, kernel_factors());
 }
 
 RunState Simulation::run_state() const {

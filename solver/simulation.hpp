@@ -89,7 +89,7 @@ class Simulation {
   // Neighbour-list entries (ordered pairs within the support) summed over this process's steps.
   double pair_steps() const { return pair_steps_; }
   int neighbor_builds() const { return builds_; }
-  // What the lists store per pair for this scene's kernel (NeighborList::store_pair_values).
+  // What the lists store per pair for this scene's kernel (NeighborList::build, compact).
   std::function<void(const double*, float*, double*, std::size_t)> kernel_factors() const;
 
   // Throws NumericalFailure naming step, particle id and quantity if the state is unhealthy.
@@ -102,8 +102,6 @@ class Simulation {
  private:
   void rebuild_neighbors(bool force = false);
   void build_lists();
-  // The kernel-gradient factor of every listed pair, for the pair passes (NeighborList::store_pair_values).
-  void store_kernel_factors();
   void compute_forces();
   void choose_dt();
   void refresh_halo();

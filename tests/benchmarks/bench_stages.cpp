@@ -58,8 +58,7 @@ void neighbor_build(benchmark::State& bs, const std::string& scene) {
   const double h = st.kernel.support(), cutoff = 1.15 * h;
   for (auto _ : bs) {
     st.halo.build(st.p, st.domain, cutoff);
-    st.neighbors.build(st.p, cutoff, h);
-    st.neighbors.store_pair_values(st.p, prep.sim->kernel_factors());
+    st.neighbors.build(st.p, cutoff, h, prep.sim->kernel_factors());
   }
   report(bs, prep, true);
 }
