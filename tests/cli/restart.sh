@@ -75,7 +75,8 @@ same die.ref die
 echo "  the partial write left $(basename "$second") in place and the restart used it"
 
 echo "== SIGTERM and SIGUSR1"
-opts=(--set time.steps=1500 --set output.every_steps=100 --set output.checkpoint.every_time=-1
+# Still running 1.5 s after the start on a fast day (about 2500 dam-break steps/s on 2 threads).
+opts=(--set time.steps=10000 --set output.every_steps=1000 --set output.checkpoint.every_time=-1
       --set output.checkpoint.every_wall=0 --threads 2 -q)
 "$rheo" run "$configs/dam_break.yaml" -o term.ref "${opts[@]}" || fail "reference run"
 "$rheo" run "$configs/dam_break.yaml" -o term "${opts[@]}" &
