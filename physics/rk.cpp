@@ -16,7 +16,7 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
   using V = VecD<D>;
   using M = Eigen::Matrix<double, NB, NB>;
   const double inv_h = 1.0 / k.support();
-  const KernelGradient kv(k, -1, nullptr, nullptr, &nbr);  // the list's stored W, or computed
+  const auto kv = KernelGradient::plain_kernel(k, nbr);  // the list's stored W, or computed
   M m = M::Zero();
   double H[NB];
   // Self term: xi = 0, H = (1, 0, ...).
@@ -46,7 +46,7 @@ std::size_t rk_coefficients(Particles& p, const std::vector<double>& volume, con
   using V = VecD<D>;
   const auto n = static_cast<std::ptrdiff_t>(p.n_local);
   std::size_t fallbacks = 0;
-  const KernelGradient kv(k, -1, nullptr, nullptr, &nbr);  // the list's stored W and dW/dr / r
+  const auto kv = KernelGradient::plain_kernel(k, nbr);  // the list's stored W and dW/dr / r
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);

@@ -5,10 +5,9 @@
 // offsets xi = x_ij / h (itself included), factors it, and keeps rows 0..d of M_i^-1. The
 // corrected gradient is then -W_ij (M_i^-1 H(xi))_{1+a} / h. RK0 has no gradient rows: its
 // gradient is that of the Shepard-normalised kernel, W~ = W / S_i.
+#include <cmath>
 #include <cstdint>
 #include <vector>
-
-#include <cmath>
 
 #include "physics/kernels.hpp"
 #include "solver/dim.hpp"
@@ -38,6 +37,12 @@ class KernelGradient {
       : k_(k), order_(coeffs ? order : -1), coeffs_(coeffs), fallback_(fallback),
         factors_(list && list->has_pair_values() ? list : nullptr),
         values_(list && list->has_kernel_values() ? list : nullptr) {}
+
+  // The plain kernel's factor and value (below) for the pairs of `list`, for loops that need no
+  // correction (RK moments, walls, shifting, surface, heat conduction).
+  static KernelGradient plain_kernel(const Kernel& k, const NeighborList& list) {
+    return KernelGradient(k, -1, nullptr, nullptr, &list);
+  }
 
   // The plain kernel's dW/dr / r and W for the pair in neighbour-list slot `slot` at squared
   // distance r2 (0 < r2 < h^2): what the list stored for it (NeighborList::compact),

@@ -55,7 +55,7 @@ void Shifting::shift_velocity(State& st) {
     }
   };
   const double h = st.kernel.support();
-  Hook hook{st.p, KernelGradient(st.kernel, -1, nullptr, nullptr, &st.neighbors), h, st.kernel.W(h / 3.0),
+  Hook hook{st.p, KernelGradient::plain_kernel(st.kernel, st.neighbors), h, st.kernel.W(h / 3.0),
             !st.p.surface.empty()};
   gradients_.compute<D>(st, hook);
 }

@@ -11,7 +11,7 @@ template <int D>
 void SurfaceDetection::classify(State& st) {
   using V = VecD<D>;
   Particles& p = st.p;
-  const auto grad = st.gradient();
+  const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
   const int dim = st.dim();
   const double threshold = s_.divr_threshold > 0.0 ? s_.divr_threshold : (dim == 2 ? 1.5 : 2.5);
   const int splash = s_.splash_coordination >= 0 ? s_.splash_coordination : (dim == 2 ? 4 : 8);

@@ -21,7 +21,7 @@ void TemperatureFromEnergy::pre_force(State& st) {
 
 void HeatConduction::force(State& st) {
   Particles& p = st.p;
-  const auto grad = st.gradient();
+  const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
   // Every pair conducts, solid-solid included; the plain kernel keeps the sum antisymmetric.
   for_each_owned(p, [&](std::size_t i) {
     if (p.hold_T[i]) return;

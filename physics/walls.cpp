@@ -17,7 +17,7 @@ bool same_law(const EquationOfState& a, const EquationOfState& b) {
 void Walls::pre_force(State& st) {
   Particles& p = st.p;
   const Kernel& k = st.kernel;
-  const KernelGradient kv(k, -1, nullptr, nullptr, &st.neighbors);  // the list's stored W, or computed
+  const auto kv = KernelGradient::plain_kernel(k, st.neighbors);  // the list's stored W, or computed
   // Same-phase fraction chi for every particle (self included), used for the ghost velocity.
   for_each_owned(p, [&](std::size_t i) {
     // Away from the interface every neighbour has i's phase and chi is exactly 1: no kernel
