@@ -1,7 +1,10 @@
 #include "physics/rk.hpp"
 
+#include <cmath>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <Eigen/LU>
 
 #include "solver/neighbors.hpp"
 
@@ -9,7 +12,27 @@ namespace rheo {
 
 namespace {
 
-// One particle's coefficients with compile-time dimension D and basis size NB (order >= 1).
+// Inverse of the symmetric moment matrix m, or false where m is not positive definite or its
+// reciprocal condition number in the 1-norm, 1 / (||m|| ||m^-1||), is below min_rcond.
+// Cholesky decides definiteness (a zero pivot fails: a neighbourhood without spread along some
+// basis direction); the inverse is the closed-form cofactor one for RK1 (3 x 3 in 2D, 4 x 4 in
+// 3D) and the Cholesky solve for RK2, and the condition number is the exact one from it.
+// Eigen's LDLT with its rcond estimate took three quarters of the RK1 moment pass (about
+// 300 ns a particle), and accepted singular RK2 matrices: its solve treats a zero pivot as a
+// pseudo-inverse, and the estimate built on that solve passed (particles on a line).
+template <int NB>
+bool invert_moments(const Eigen::Matrix<double, NB, NB>& m, double min_rcond,
+                    Eigen::Matrix<double, NB, NB>& inv) {
+  using M = Eigen::Matrix<double, NB, NB>;
+  const Eigen::LLT<M> llt(m);
+  if (llt.info() != Eigen::Success) return false;
+  if constexpr (NB <= 4) inv = m.inverse();
+  else inv = llt.solve(M::Identity());
+  const double norm = m.cwiseAbs().colwise().sum().maxCoeff();
+  const double inv_norm = inv.cwiseAbs().colwise().sum().maxCoeff();
+  return std::isfinite(inv_norm) && norm * inv_norm * min_rcond <= 1.0;
+}
+
 template <int D, int NB>
 bool moment_inverse(const Particles& p, const std::vector<double>& volume, const NeighborList& nbr,
                     const Kernel& k, const RKSettings& s, std::size_t i, Eigen::Matrix<double, 4, 10>& c) {
@@ -32,9 +55,8 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
   }
   for (int a = 0; a < NB; ++a)
     for (int b = 0; b < a; ++b) m(a, b) = m(b, a);
-  Eigen::LDLT<M> ldlt(m);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < s.min_rcond) return false;
-  const M inv = ldlt.solve(M::Identity());
+  M inv;
+  if (!invert_moments<NB>(m, s.min_rcond, inv)) return false;
   for (int row = 0; row <= D; ++row)
     for (int col = 0; col < NB; ++col) c(row, col) = inv(row, col);
   return true;

@@ -225,6 +225,37 @@ TEST_P(RKTest, FewNeighboursFallBackToPlainKernel) {
   EXPECT_LT((grad(c.centre, xij, xij.norm()) - grad.plain(xij, xij.norm())).norm(), 1e-15);
 }
 
+// Particles on a line (a plane in 3D): the moment matrix is singular (no spread across it), so
+// no coefficients can be trusted and every particle falls back; one particle lifted off the line
+// by a little makes the matrices of its neighbours merely ill-conditioned, which the condition
+// bound (RKSettings::min_rcond) must catch as well, while a well-spread cloud passes.
+TEST_P(RKTest, DegenerateNeighbourhoodsFallBack) {
+  const int dim = GetParam();
+  for (int order : {1, 2}) {
+    for (double lift : {0.0, 1e-7}) {
+      Particles p;
+      p.dim = dim;
+      const Kernel k(KernelBase::quintic, dim, 3.0);
+      for (int y = 0; y < (dim == 3 ? 7 : 1); ++y)
+        for (int x = 0; x < 7; ++x) p.add(Vec(x, dim == 3 ? y : 0.0, 0.0), Vec::Zero(), 1.0, 0, Phase::fluid, Motion::free);
+      p.x[3][dim - 1] += lift;
+      p.allocate(Field::rk);
+      NeighborList nbr;
+      nbr.build(p, 3.0);
+      const std::vector<double> V(p.size(), 1.0);
+      RKSettings s;
+      s.order = order;
+      s.z_min = 0;
+      EXPECT_EQ(compute_rk_coefficients(p, V, nbr, k, s), p.n_local) << "order " << order << ", lift " << lift;
+    }
+  }
+  RKSettings s;
+  s.order = 1;
+  s.min_rcond = 1e-3;  // the jittered lattice's matrices are far better conditioned than that
+  Cloud c = jittered_cloud(dim, 1);
+  EXPECT_EQ(compute_rk_coefficients(c.p, c.V, c.nbr, c.k, s), 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Dims, RKTest, ::testing::Values(2, 3),
                          [](const ::testing::TestParamInfo<int>& c) { return std::to_string(c.param) + "d"; });
 
