@@ -41,17 +41,36 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
   const double inv_h = 1.0 / k.support();
   const auto kv = KernelGradient::plain_kernel(k, nbr);  // the list's stored W, or computed
   M m = M::Zero();
-  double H[NB];
   // Self term: xi = 0, H = (1, 0, ...).
   m(0, 0) = volume[i] * k.W0();
   const V xi = head<D>(p.x[i]);
-  for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
-    const std::uint32_t j = nbr[q];
-    const V xij = xi - head<D>(p.x[j]);
-    const double w = volume[j] * kv.value(q, xij.squaredNorm());
-    rk_basis<D>(NB > 1 + D ? 2 : 1, V(xij * inv_h), H);
-    for (int a = 0; a < NB; ++a)
-      for (int b = a; b < NB; ++b) m(a, b) += w * H[a] * H[b];
+  if constexpr (NB == 1 + D) {
+    // RK1: M = sum w [1, s; s, s s^T] over s = x_ij / h, summed in named locals (the generic
+    // loop below kept the matrix in memory, a store and load per pair and entry).
+    double w0 = 0.0;
+    V w1 = V::Zero();
+    MatD<D> w2 = MatD<D>::Zero();
+    for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
+      const V xij = xi - head<D>(p.x[nbr[q]]);
+      const double w = volume[nbr[q]] * kv.value(q, xij.squaredNorm());
+      const V sc = xij * inv_h;
+      w0 += w;
+      w1 += w * sc;
+      w2 += (w * sc) * sc.transpose();
+    }
+    m(0, 0) += w0;
+    m.template block<1, D>(0, 1) = w1.transpose();
+    m.template block<D, D>(1, 1) = w2;
+  } else {
+    double H[NB];
+    for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
+      const std::uint32_t j = nbr[q];
+      const V xij = xi - head<D>(p.x[j]);
+      const double w = volume[j] * kv.value(q, xij.squaredNorm());
+      rk_basis<D>(2, V(xij * inv_h), H);
+      for (int a = 0; a < NB; ++a)
+        for (int b = a; b < NB; ++b) m(a, b) += w * H[a] * H[b];
+    }
   }
   for (int a = 0; a < NB; ++a)
     for (int b = 0; b < a; ++b) m(a, b) = m(b, a);
