@@ -34,32 +34,17 @@ class Kernel {
   }
 
   // factor[k] = dW/dr / r and, unless value is null, value[k] = W at r = sqrt(r2[k]), for
-  // 0 < r < h and k < n (NeighborList::compact): one loop per kernel form, so the
-  // compiler vectorises them (branch-free polynomials).
+  // 0 < r < h and k < n (NeighborList::compact): one branch-free loop per kernel form, which
+  // the compiler vectorises (kernels.cpp).
   void pair_values(const double* __restrict r2, float* __restrict factor, double* __restrict value,
-                   std::size_t n) const {
-    const double ih = inv_h_, sg = sigma_;
-    if (base_ == KernelBase::quintic) {
-      for (std::size_t k = 0; k < n; ++k) {
-        const double r = std::sqrt(r2[k]);
-        factor[k] = static_cast<float>(3.0 * ih * sg * quintic_dw(3.0 * r * ih) / r);
-      }
-      if (value)
-        for (std::size_t k = 0; k < n; ++k) value[k] = sg * quintic_w(3.0 * std::sqrt(r2[k]) * ih);
-      return;
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-      const double r = std::sqrt(r2[k]);
-      factor[k] = static_cast<float>(sg * ih * wendland_dw(r * ih) / r);
-    }
-    if (value)
-      for (std::size_t k = 0; k < n; ++k) value[k] = sg * wendland_w(std::sqrt(r2[k]) * ih);
-  }
+                   std::size_t n) const;
 
   // max(x, 0) without a branch, exactly: (x + |x|)/2 is x or 0 with no rounding.
   static double pos(double x) { return 0.5 * (x + std::fabs(x)); }
 
  private:
+  template <bool Quintic, bool Values>
+  void fill(const double* __restrict r2, float* __restrict factor, double* __restrict value, std::size_t n) const;
   // The unnormalised forms: the quintic spline in s = 3 r / h, Wendland C4 in q = r / h (and
   // their derivatives in s or q), for s < 3, q < 1.
   static double quintic_w(double s) {
