@@ -204,6 +204,7 @@ void FluidForces::force(State& st) {
     const double Vi = vol[i];
     const double rho_i = p.rho.empty() ? mi.rho0 : p.rho[i];
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
+    const bool plain_i = grad.plain(i);
     const MatD<D> gv_i = av && s_.av_reconstruct ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
     ContinuityRate<D> rate(st, grad, i, s_.diffusion, continuity && antuono);
     DensityGradientSum<D> grho(st, i, renorm);
@@ -243,7 +244,8 @@ void FluidForces::force(State& st) {
           eta = p.eta[j];
           if (walls) vi = formula::ghost_velocity<V>(v_i, v_j, p.chi[i], p.chi[j], h);
         }
-        F += formula::morris_factor<V>(eta, Vi, Vj, xij, g, r2) * (vi - vj);
+        const double xg_r2 = plain_i ? grad.factor(q, r2) : xij.dot(g) / r2;
+        F += formula::morris_factor(eta, Vi, Vj, xg_r2) * (vi - vj);
       }
       if (continuity && fluid_i) rate.add(st, i, j, q, xij, r2, g, Vj, v_i, v_j);
     }

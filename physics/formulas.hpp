@@ -43,6 +43,10 @@ RHEO_INLINE double morris_factor(double eta, double Vi, double Vj, const V& xij,
                             double r2) {
   return 2.0 * eta * Vi * Vj * xij.dot(gW) / r2;
 }
+// The same from x_ij . grad W / r^2 (for the plain kernel that is dW/dr / r: no division).
+RHEO_INLINE double morris_factor(double eta, double Vi, double Vj, double xg_over_r2) {
+  return 2.0 * eta * Vi * Vj * xg_over_r2;
+}
 
 // Shear rate sqrt(2 D:D) from the velocity gradient.
 inline double shear_rate(const Mat& grad_v) {

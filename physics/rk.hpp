@@ -56,11 +56,14 @@ class KernelGradient {
     if (values_) return values_->kernel_value(slot);
     return k_.W_inside(std::sqrt(r2));
   }
+  // Whether particle i's gradients are the plain kernel's, f x_ij with f = factor(slot, r2)
+  // (no correction, or its fallback): then x_ij . grad W_ij / r^2 is f itself.
+  RHEO_INLINE bool plain(std::size_t i) const { return order_ < 0 || (*fallback_)[i]; }
   // Gradient of W_ij with respect to x_i for the pair in list slot `slot`, x_ij = x_i - x_j,
   // r2 = |x_ij|^2 > 0 (the pair loops' form: no square root where the list has the values).
   template <int D>
   RHEO_INLINE VecD<D> at_slot(std::size_t i, std::size_t slot, const VecD<D>& xij, double r2) const {
-    if (order_ < 0 || (*fallback_)[i]) return factor(slot, r2) * xij;
+    if (plain(i)) return factor(slot, r2) * xij;
     // RK1, RK2 need only W.
     return corrected<D>(i, xij, order_ == 0 ? factor(slot, r2) : 0.0, value(slot, r2));
   }
