@@ -229,17 +229,26 @@ def section_threads(args, result):
         if n not in targets:
             continue
         steps = steps_for(n, dim, args.quick)
-        one, two = [], []
-        for r in range(1 if args.quick else 2):
-            for threads, acc in ((1, one), (2, two)):
-                acc.append(run(args.rheo, quiet_output(sc, steps),
-                               os.path.join(args.out, "threads", "%s_%d_%d" % (name, n, threads)), threads))
+        # Paired runs, the order alternating between rounds (1-2, 2-1, 1-2): the host's speed
+        # drifts by tens of % within minutes, so each round's ratio is taken on neighbouring
+        # runs and the speed-up is the median of those ratios.
+        one, two, ratios = [], [], []
+        for r in range(1 if args.quick else args.reps):
+            order = (1, 2) if r % 2 == 0 else (2, 1)
+            got = {}
+            for threads in order:
+                got[threads] = run(args.rheo, quiet_output(sc, steps),
+                                   os.path.join(args.out, "threads", "%s_%d_%d" % (name, n, threads)), threads)
+            one.append(got[1])
+            two.append(got[2])
+            ratios.append(got[1]["step_seconds"] / got[2]["step_seconds"])
         t1 = statistics.median(x["step_seconds"] for x in one)
         t2 = statistics.median(x["step_seconds"] for x in two)
+        speedup = statistics.median(ratios)
         rows.append({"scene": name, "dim": dim, "particles": one[0]["particles"], "steps": steps,
-                     "seconds_1": t1, "seconds_2": t2, "speedup": t1 / t2})
-        print("  threads %s %d particles: %.2f s vs %.2f s, speed-up %.2f" % (name, one[0]["particles"], t1, t2, t1 / t2),
-              flush=True)
+                     "seconds_1": t1, "seconds_2": t2, "speedup": speedup, "round_speedups": ratios})
+        print("  threads %s %d particles: %.2f s vs %.2f s, speed-up %.2f (rounds %s)"
+              % (name, one[0]["particles"], t1, t2, speedup, ", ".join("%.2f" % x for x in ratios)), flush=True)
     result["threads"] = rows
 
 
@@ -305,12 +314,15 @@ def report(result, path):
         md.append("")
     if "threads" in result:
         md.append("## Two threads against one\n")
-        md.append("Scaled dam breaks (2D and 3D), median of alternating runs. Target: at least 1.8 x at 1e5 particles and more.\n")
-        md.append("| scene | particles | steps | 1 thread s | 2 threads s | speed-up |")
-        md.append("|---|---|---|---|---|---|")
+        md.append("Scaled dam breaks (2D and 3D). Each round runs 1 and 2 threads back to back (the order alternating "
+                  "between rounds); the speed-up is the median of the rounds' ratios, the seconds the medians of the "
+                  "runs. Target: at least 1.8 x at 1e5 particles and more.\n")
+        md.append("| scene | particles | steps | 1 thread s | 2 threads s | ratio per round | speed-up |")
+        md.append("|---|---|---|---|---|---|---|")
         for r in result["threads"]:
-            md.append("| %s | %d | %d | %.2f | %.2f | **%.2f** |" % (r["scene"], r["particles"], r["steps"], r["seconds_1"],
-                                                                 r["seconds_2"], r["speedup"]))
+            rounds = ", ".join("%.2f" % x for x in r.get("round_speedups", []))
+            md.append("| %s | %d | %d | %.2f | %.2f | %s | **%.2f** |" % (r["scene"], r["particles"], r["steps"], r["seconds_1"],
+                                                                      r["seconds_2"], rounds, r["speedup"]))
         md.append("")
     if "scale" in result:
         md.append("## From 1e4 to 1e6 particles\n")
