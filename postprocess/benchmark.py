@@ -144,6 +144,17 @@ def count(rheo, scene, outdir):
     return int(re.search(r"^particles\s+(\d+)", out, re.M).group(1))
 
 
+def count_body(rheo, scene, body):
+    """Particles of one body of a scene, from `rheo check` (its per-body lines)."""
+    with open(os.path.join(os.path.dirname(rheo) or ".", ".count_body.yaml"), "w") as f:
+        yaml.safe_dump(scene, f, sort_keys=False)
+    out = subprocess.run([rheo, "check", f.name], capture_output=True, text=True, check=True).stdout
+    os.remove(f.name)
+    material = next(b["material"] for b in scene["bodies"] if b["name"] == body)
+    m = re.search(r"^\s+%s\s+(\d+)\s*$" % re.escape(material), out, re.M)
+    return int(m.group(1)) if m else 0
+
+
 def scene_for(rheo, base, dim, target, outdir):
     """The base scene scaled so that it has about `target` particles (within a few %)."""
     s = 1.0
@@ -205,6 +216,40 @@ def scale_ladder(args):
     return ladders
 
 
+def fluid_box(dim, n):
+    """A periodic box of the dam breaks' fluid (continuity with diffusion, pressure, viscosity,
+    artificial viscosity; no walls, no gravity), about n particles on a square or cubic lattice of
+    spacing 1, kernel support 3, stirred by a divergence-free shear flow of amplitude 0.05 (Mach
+    0.05): every particle is fluid at every size, so its time per particle-step shows what size
+    alone costs. (The scaled dam breaks are mostly wall particles at 1e4 and mostly fluid at 1e6.)"""
+    base = load("dam_break" if dim == 2 else "dam_break_3d")
+    side = max(8, int(round(n ** (1.0 / dim))))
+    water = copy.deepcopy(base["materials"]["water"])
+    axes = ["x", "y", "z"][:dim]
+    # u_a depends on the next axis only: divergence-free.
+    velocity = ["0.05 * sin(2 * pi * %s / %d)" % (axes[(a + 1) % dim], side) for a in range(dim)]
+    effects = {k: copy.deepcopy(v) for k, v in base["effects"].items() if k not in ("walls", "gravity")}
+    return {
+        "title": "Periodic fluid box, %dD, %d^%d particles (benchmark ladder)" % (dim, side, dim),
+        "dimension": dim,
+        "domain": {"lo": [0.0] * dim, "hi": [float(side)] * dim, "boundary": ["periodic"] * dim},
+        "kernel": {"type": "quintic", "support_radius": 3.0},
+        "materials": {"water": water},
+        "bodies": [{"name": "fluid", "material": "water",
+                    "shape": {"type": "box", "lo": [0.0] * dim, "hi": [float(side)] * dim},
+                    "lattice": {"type": "square" if dim == 2 else "cubic", "spacing": 1.0, "offset": 0.5},
+                    "velocity": {"expression": velocity}}],
+        "effects": effects,
+        "time": {"dt": 0.1, "steps": 100},
+        "output": {"every_steps": 100},
+    }
+
+
+def box_ladder(args):
+    sizes = [1e4, 1e5] if args.quick else [1e4, 1e5, 1e6]
+    return [(dim, "fluid_box" if dim == 2 else "fluid_box_3d", n, fluid_box(dim, n)) for dim in (2, 3) for n in sizes]
+
+
 def steps_for(n, dim, quick):
     budget = 2e6 if quick else (3e7 if dim == 2 else 1.5e7)  # particle-steps per run
     return int(max(5, min(400, budget / n)))
@@ -212,10 +257,12 @@ def steps_for(n, dim, quick):
 
 def section_scale(args, result):
     rows = []
-    for dim, name, n, sc in scale_ladder(args):
+    for dim, name, n, sc in scale_ladder(args) + box_ladder(args):
         steps = steps_for(n, dim, args.quick)
         res = run(args.rheo, quiet_output(sc, steps), os.path.join(args.out, "scale", "%s_%d" % (name, n)), 2)
-        res.update({"scene": name, "target": n, "us_per_particle_step": 1e6 / (res["mps"] * 1e6)})
+        fluid = sum(count_body(args.rheo, sc, b["name"]) for b in sc["bodies"] if b.get("phase", "fluid") == "fluid")
+        res.update({"scene": name, "target": n, "us_per_particle_step": 1e6 / (res["mps"] * 1e6),
+                    "fluid_fraction": fluid / res["particles"]})
         rows.append(res)
         print("  scale %dD %8d particles: %.3f us/particle-step, %.0f B/particle" %
               (dim, res["particles"], res["us_per_particle_step"], res["bytes_per_particle"]), flush=True)
@@ -326,23 +373,32 @@ def report(result, path):
         md.append("")
     if "scale" in result:
         md.append("## From 1e4 to 1e6 particles\n")
-        md.append("The dam breaks of configs/ scaled up (the lattice spacing kept, the column and tank enlarged, the wall three "
-                  "spacings thick), 2 threads. Memory is the whole process's peak resident set divided by the particle "
-                  "count (it includes the libraries, about 25 MB, which dominate at 1e4). Targets: time per "
-                  "particle-step within 1.5 x over the ladder; under 1 KB per particle in 2D and 2 KB in 3D.\n")
-        md.append("| dim | particles | steps | neighbours per particle | us per particle-step | M particle-steps/s | peak MB | B per particle |")
-        md.append("|---|---|---|---|---|---|---|---|")
+        md.append("Two ladders, 2 threads. `dam_break`, `dam_break_3d`: the dam breaks of configs/ scaled up (the lattice "
+                  "spacing kept, the column and tank enlarged, the wall three spacings thick), so the share of wall "
+                  "particles, which skip the fluid passes, falls with size (the fluid fraction column). `fluid_box`, "
+                  "`fluid_box_3d`: a periodic box of the same fluid and effects (walls and gravity left out), "
+                  "every particle fluid at every size (benchmark.py `fluid_box`), which isolates what size alone costs. "
+                  "Memory is the whole process's peak resident set divided by the particle count (it includes the "
+                  "libraries, about 25 MB, which dominate at 1e4). Targets: time per particle-step within 1.5 x over "
+                  "the ladder; under 1 KB per particle in 2D and 2 KB in 3D.\n")
+        md.append("| scene | dim | particles | fluid fraction | steps | neighbours per particle | us per particle-step | M particle-steps/s | peak MB | B per particle |")
+        md.append("|---|---|---|---|---|---|---|---|---|---|")
         for r in result["scale"]:
-            md.append("| %dD | %d | %d | %.1f | %.3f | %.3f | %.1f | %.0f |" % (
-                r["dim"], r["particles"], r["steps"], r["neighbours"], r["us_per_particle_step"], r["mps"], r["peak_mb"],
-                r["bytes_per_particle"]))
-        for dim in (2, 3):
-            rows = [r for r in result["scale"] if r["dim"] == dim]
+            md.append("| %s | %dD | %d | %.2f | %d | %.1f | %.3f | %.3f | %.1f | %.0f |" % (
+                r.get("scene", ""), r["dim"], r["particles"], r.get("fluid_fraction", float("nan")), r["steps"],
+                r["neighbours"], r["us_per_particle_step"], r["mps"], r["peak_mb"], r["bytes_per_particle"]))
+        scenes = []
+        for r in result["scale"]:
+            if r.get("scene") not in scenes:
+                scenes.append(r.get("scene"))
+        for name in scenes:
+            rows = [r for r in result["scale"] if r.get("scene") == name]
             if len(rows) > 1:
                 t = [r["us_per_particle_step"] for r in rows]
-                md.append("\n%dD: time per particle-step varies by %.2f x (max / min) from %d to %d particles; "
+                md.append("\n%s (%dD): time per particle-step varies by %.2f x (max / min) from %d to %d particles; "
                           "memory at the largest size %.0f B per particle." % (
-                              dim, max(t) / min(t), rows[0]["particles"], rows[-1]["particles"], rows[-1]["bytes_per_particle"]))
+                              name, rows[0]["dim"], max(t) / min(t), rows[0]["particles"], rows[-1]["particles"],
+                              rows[-1]["bytes_per_particle"]))
         md.append("")
     if "pysph" in result:
         md.append("## Side by side with PySPH\n")
