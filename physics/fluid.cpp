@@ -208,7 +208,7 @@ void FluidForces::force(State& st) {
     const MatD<D> gv_i = av && s_.av_reconstruct ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
     ContinuityRate<D> rate(st, grad, i, s_.diffusion, continuity && antuono);
     DensityGradientSum<D> grho(st, i, renorm);
-    V F = V::Zero();
+    double F[D] = {};  // the force, in named scalars (an Eigen vector here stayed in memory: a store and load per pair)
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
       const bool fluid_j = p.phase[j] == Phase::fluid;
@@ -230,7 +230,8 @@ void FluidForces::force(State& st) {
           Psum += formula::artificial_viscosity_q<V>(u, xij, r2, hh, 0.5 * (mi.c + mj.c), s_.av_coefficient) *
                   (p.rho[i] + p.rho[j]);
         }
-        F -= Vi * Vj * Psum * g;
+        const double cp = Vi * Vj * Psum;
+        for (int a = 0; a < D; ++a) F[a] -= cp * g[a];
       }
       if (viscous) {
         V vi = v_i, vj = v_j;
@@ -245,13 +246,14 @@ void FluidForces::force(State& st) {
           if (walls) vi = formula::ghost_velocity<V>(v_i, v_j, p.chi[i], p.chi[j], h);
         }
         const double xg_r2 = plain_i ? grad.factor(q, r2) : xij.dot(g) / r2;
-        F += formula::morris_factor(eta, Vi, Vj, xg_r2) * (vi - vj);
+        const double cv = formula::morris_factor(eta, Vi, Vj, xg_r2);
+        for (int a = 0; a < D; ++a) F[a] += cv * (vi[a] - vj[a]);
       }
       if (continuity && fluid_i) rate.add(st, i, j, q, xij, r2, g, Vj, v_i, v_j);
     }
     if (grad_i) p.grad_rho[i] = widen<D>(grho.value());
     if (!free_i) return;
-    p.a[i] += widen<D>(F) / p.m[i];
+    for (int a = 0; a < D; ++a) p.a[i][a] += F[a] / p.m[i];
     if (continuity && fluid_i) p.drho[i] = rate.rate(rho_i);
   });
 }

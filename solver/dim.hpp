@@ -13,7 +13,7 @@
 #if defined(__GNUC__)
 #define RHEO_INLINE inline __attribute__((always_inline))
 #else
-#define RHEO_INLINE inline __attribute__((always_inline))
+#define RHEO_INLINE inline
 #endif
 
 namespace rheo {
@@ -32,17 +32,17 @@ void dispatch_dim(int dim, F&& f) {
 }
 
 template <int D>
-inline VecD<D> head(const Vec& v) { return v.template head<D>(); }
+RHEO_INLINE VecD<D> head(const Vec& v) { return v.template head<D>(); }
 template <int D>
-inline MatD<D> corner(const Mat& m) { return m.template topLeftCorner<D, D>(); }
+RHEO_INLINE MatD<D> corner(const Mat& m) { return m.template topLeftCorner<D, D>(); }
 template <int D>
-inline Vec widen(const VecD<D>& v) {
+RHEO_INLINE Vec widen(const VecD<D>& v) {
   Vec r = Vec::Zero();
   r.template head<D>() = v;
   return r;
 }
 template <int D>
-inline Mat widen(const MatD<D>& m) {
+RHEO_INLINE Mat widen(const MatD<D>& m) {
   Mat r = Mat::Zero();
   r.template topLeftCorner<D, D>() = m;
   return r;
