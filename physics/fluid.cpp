@@ -27,6 +27,7 @@ class ContinuityRate {
         xi_(diffusion >= 0.0 ? diffusion
                              : 0.1 * st.kernel.support() * st.materials[static_cast<std::size_t>(st.p.material[i])].c / 3.0),
         antuono_(antuono),
+        plain_(grad.plain(i)),
         grho_i_(antuono ? head<D>(st.p.grad_rho[i]) : V::Zero()) {}
 
   // Pair (i, j) in list slot `slot`, r2 = |x_ij|^2, g = grad W_ij.
@@ -40,22 +41,26 @@ class ContinuityRate {
     // the light particles' density up by tens of rho0 within a step or two (Fourtakas,
     // Stansby, Rogers & Lind 2020 restrict it to each phase the same way).
     if (xi_ <= 0.0 || p.phase[j] != Phase::fluid || p.material[j] != p.material[i]) return;
+    // x_ij . grad W / r^2: the plain kernel's factor itself (no division).
+    const double f = plain_ ? grad_.factor(slot, r2) : xij.dot(g) / r2;
+    double d;
     if (antuono_) {
       // Antuono et al. 2021 form with the linear part of rho removed.
       const double psi = (p.rho[j] - p.rho[i]) + 0.5 * (grho_i_ + head<D>(p.grad_rho[j])).dot(xij);
-      diffusion_ += 2.0 * xi_ * psi * (-xij.dot(g) / r2) * Vj;
+      d = -2.0 * xi_ * psi * f * Vj;
     } else {
       // Diffuse the fluctuation about rest density (MODEL.md section 3).
       const double fluct = (p.rho[j] - st.rho0(j)) - (p.rho[i] - st.rho0(i));
-      diffusion_ -= 2.0 * xi_ * Vj * fluct * grad_.factor(slot, r2);
+      d = -2.0 * xi_ * Vj * fluct * grad_.factor(slot, r2);
     }
+    diffusion_ += d;
   }
   double rate(double rho_i) const { return -rho_i * div_v_ + diffusion_; }
 
  private:
   const KernelGradient& grad_;
   double xi_;
-  bool antuono_;
+  bool antuono_, plain_;
   V grho_i_;
   double div_v_ = 0.0, diffusion_ = 0.0;
 };
