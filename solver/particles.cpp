@@ -1,6 +1,7 @@
 #include "solver/particles.hpp"
 
 #include <algorithm>
+#include <string_view>
 #include <type_traits>
 
 namespace rheo {
@@ -157,9 +158,15 @@ void Particles::copy_to_halo(const std::vector<std::size_t>& src, const std::vec
 }
 
 void Particles::refresh_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by) {
-  for_each_field([&](const char*, auto& f) {
+  const auto n = static_cast<std::ptrdiff_t>(src.size());
+  for_each_field([&](const char* name, auto& f) {
     if (f.size() != n_local + src.size() || f.empty()) return;
-    for (std::size_t g = 0; g < src.size(); ++g) f[n_local + g] = f[src[g]];
+    // The RK coefficients (320 bytes a particle) are read for the particle whose sums they
+    // correct, an owned one, never for a neighbour: copies of them in the halo would be stale
+    // but unread. (copy_to_halo, at each halo build, still copies them.)
+    if (std::string_view(name) == "rk") return;
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (std::ptrdiff_t g = 0; g < n; ++g) f[n_local + static_cast<std::size_t>(g)] = f[src[static_cast<std::size_t>(g)]];
   });
   for (std::size_t g = 0; g < src.size(); ++g) x[n_local + g] = x[src[g]] + shift_by[g];
 }
