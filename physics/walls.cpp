@@ -1,6 +1,7 @@
 // Interface reconstruction for solid particles next to fluid (Adami, Hu & Adams 2012, eq. 27-28,
 // generalised to every solid particle, as in RHEO).
 #include <algorithm>
+#include <vector>
 
 #include "physics/effects.hpp"
 #include "solver/loops.hpp"
@@ -38,6 +39,12 @@ void Walls::pre_force(State& st) {
     }
     p.chi[i] = same / all;
   });
+  // Whether materials a and b share one equation of state, for every pair (a table: the test
+  // compares seven numbers, once per fluid neighbour of every wall particle before).
+  const std::size_t nm = st.materials.size();
+  std::vector<char> same_eos(nm * nm);
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b) same_eos[a * nm + b] = same_law(st.materials[a].eos, st.materials[b].eos);
   // Wall pressure from the fluid neighbours, including the hydrostatic and wall-acceleration
   // correction rho_f (a_f - a_s).(x_s - x_f); wall density from the fluid's law (below).
   for_each_owned(p, [&](std::size_t i) {
@@ -51,7 +58,7 @@ void Walls::pre_force(State& st) {
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
       if (p.phase[j] != Phase::fluid) continue;
-      if (!same_law(st.materials[static_cast<std::size_t>(p.material[j])].eos, mi.eos)) other_law = true;
+      if (!same_eos[static_cast<std::size_t>(p.material[j]) * nm + static_cast<std::size_t>(p.material[i])]) other_law = true;
       const Vec xsf = p.x[i] - p.x[j];
       const double w = kv.value(q, xsf.squaredNorm());
       const Vec a_f = st.body_acceleration[static_cast<std::size_t>(p.material[j])];
