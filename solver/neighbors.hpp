@@ -110,6 +110,8 @@ class NeighborList {
     v.resize(size);
   }
   void build_candidates(const Particles& p, double cutoff);
+  template <int D, class F>
+  void compact_dim(const Particles& p, double support, F& f);
   void resize_values() {
     fit(factor_, j_.size());
     if (keep_values_) fit(value_, j_.size());
@@ -126,17 +128,27 @@ struct NoPairValues {
 
 template <class F>
 void NeighborList::compact(const Particles& p, double support, F&& f) {
+  // Distances in the scene's dimension (no zero z component in 2D).
+  if (p.dim == 2) compact_dim<2>(p, support, f);
+  else compact_dim<3>(p, support, f);
+}
+
+template <int D, class F>
+void NeighborList::compact_dim(const Particles& p, double support, F& f) {
   constexpr bool values = !std::is_same_v<std::decay_t<F>, NoPairValues>;
   const std::size_t n = cand_offset_.empty() ? 0 : cand_offset_.size() - 1;
   const double r2_max = support * support;
   const auto nn = static_cast<std::ptrdiff_t>(n);
+  auto dist2 = [&p](const Eigen::Matrix<double, D, 1>& xi, std::uint32_t j) {
+    return (xi - p.x[j].template head<D>()).squaredNorm();
+  };
   offset_.assign(n + 1, 0);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    const Vec xi = p.x[i];
+    const Eigen::Matrix<double, D, 1> xi = p.x[i].template head<D>();
     std::size_t c = 0;
-    for (std::size_t k = cand_offset_[i]; k < cand_offset_[i + 1]; ++k) c += (xi - p.x[cand_j_[k]]).squaredNorm() < r2_max;
+    for (std::size_t k = cand_offset_[i]; k < cand_offset_[i + 1]; ++k) c += dist2(xi, cand_j_[k]) < r2_max;
     offset_[i + 1] = c;
   }
   for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
@@ -149,7 +161,7 @@ void NeighborList::compact(const Particles& p, double support, F&& f) {
 #pragma omp for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
-      const Vec xi = p.x[i];
+      const Eigen::Matrix<double, D, 1> xi = p.x[i].template head<D>();
       const std::size_t b = cand_offset_[i], m = cand_offset_[i + 1] - b;
       js.resize(m);
       r2.resize(m);
@@ -157,7 +169,7 @@ void NeighborList::compact(const Particles& p, double support, F&& f) {
       // Every candidate is written; the slot advances only for one inside the support.
       for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t j = cand_j_[b + k];
-        const double d2 = (xi - p.x[j]).squaredNorm();
+        const double d2 = dist2(xi, j);
         js[out] = j;
         r2[out] = d2;
         out += d2 < r2_max;
