@@ -94,6 +94,10 @@ class NeighborList {
   bool has_pair_values() const { return values_ready_; }
   bool has_kernel_values() const { return values_ready_ && keep_values_; }
   float kernel_factor(std::size_t k) const { return factor_[k]; }
+  // The arrays themselves, for the hot loops (raw pointers, so the compiler keeps them in
+  // registers): neighbour j of slot k, and its factor (has_pair_values()).
+  const std::uint32_t* pair_j() const { return j_.data(); }
+  const float* kernel_factors() const { return factor_.data(); }
   double kernel_value(std::size_t k) const { return value_[k]; }
 
   // Permutation that sorts owned particles by cell (stable), for cache locality.

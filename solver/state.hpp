@@ -38,6 +38,18 @@ struct State {
     for (std::ptrdiff_t j = 0; j < n; ++j) out[static_cast<std::size_t>(j)] = volume(static_cast<std::size_t>(j));
   }
   bool is_fluid(std::size_t j) const { return p.phase[j] == Phase::fluid; }
+  // Whether fluid particle i's neighbours are all fluid of i's own material: the bulk of a
+  // fluid, where the pair loops take their fast path (no per-pair tests of phase and
+  // material, no wall terms; the same arithmetic, so the same bits).
+  bool uniform_fluid(std::size_t i) const {
+    const int m = p.material[i];
+    bool uniform = p.phase[i] == Phase::fluid;
+    for (std::size_t q = neighbors.begin(i); q < neighbors.end(i); ++q) {
+      const std::uint32_t j = neighbors[q];
+      uniform &= (p.phase[j] == Phase::fluid) & (p.material[j] == m);
+    }
+    return uniform;
+  }
 
   // Kernel gradient for pair (i, j) seen from i, corrected when an RK kernel is in use.
   KernelGradient gradient() const {
