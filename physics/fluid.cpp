@@ -55,6 +55,24 @@ class ContinuityRate {
     }
     diffusion_ += d;
   }
+  // The same for a neighbour known to be fluid of i's material (State::uniform_fluid), from
+  // its values: x_ij . grad W / r^2 as xg_r2, rho_j, grad rho_j, and the material's rest
+  // density rho0 (both particles'). The arithmetic of add(), so the same bits.
+  RHEO_INLINE void add_same_material(const V& xij, double xg_r2, const V& g, double Vj, const V& v_i, const V& v_j,
+                                     double rho_i, double rho_j, const V& grho_j, double rho0) {
+    div_v_ += Vj * (v_j - v_i).dot(g);
+    if (xi_ <= 0.0) return;
+    double d;
+    if (antuono_) {
+      const double psi = (rho_j - rho_i) + 0.5 * (grho_i_ + grho_j).dot(xij);
+      d = -2.0 * xi_ * psi * xg_r2 * Vj;
+    } else {
+      const double fluct = (rho_j - rho0) - (rho_i - rho0);
+      d = -2.0 * xi_ * Vj * fluct * xg_r2;
+    }
+    diffusion_ += d;
+  }
+  bool antuono() const { return antuono_; }
   double rate(double rho_i) const { return -rho_i * div_v_ + diffusion_; }
 
  private:
@@ -340,6 +358,34 @@ void Continuity::advance(State& st) {
     if (p.motion[i] != Motion::free || p.phase[i] != Phase::fluid) return;
     ContinuityRate<D> rate(st, grad, i, s_.diffusion, antuono);
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
+    if (st.uniform_fluid(i)) {
+      // The bulk (as in the force pass): no per-pair phase or material tests, raw arrays.
+      const Vec* __restrict X = p.x.data();
+      const Vec* __restrict Vel = p.v.data();
+      const double* __restrict Rho = p.rho.data();
+      const Vec* __restrict Grho = rate.antuono() ? p.grad_rho.data() : nullptr;
+      const double* __restrict Vol = vol.data();
+      const std::uint32_t* __restrict Jq = st.neighbors.pair_j();
+      const double rho_i = p.rho[i], rho0 = st.rho0(i);
+      const bool stored = grad.plain(i) && st.neighbors.has_pair_values();
+      const float* __restrict Fac = stored ? st.neighbors.kernel_factors() : nullptr;
+      for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+        const std::uint32_t j = Jq[q];
+        const V xij = xi - head<D>(X[j]);
+        const double r2 = xij.squaredNorm();
+        const V grho_j = Grho ? V(head<D>(Grho[j])) : V::Zero();
+        if (stored) {
+          const double f = Fac[q];
+          rate.add_same_material(xij, f, f * xij, Vol[j], v_i, head<D>(Vel[j]), rho_i, Rho[j], grho_j, rho0);
+        } else {
+          const V g = grad.template at_slot<D>(i, q, xij, r2);
+          const double xg_r2 = grad.plain(i) ? grad.factor(q, r2) : xij.dot(g) / r2;
+          rate.add_same_material(xij, xg_r2, g, Vol[j], v_i, head<D>(Vel[j]), rho_i, Rho[j], grho_j, rho0);
+        }
+      }
+      p.drho[i] = rate.rate(p.rho[i]);
+      return;
+    }
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors[q];
       const V xij = xi - head<D>(p.x[j]);
