@@ -3,12 +3,11 @@
 // effect that needs its own sum over the same neighbours in the same traversal: Shifting sums
 // its shift velocity here. For each owned particle i, `hook.start(i)` makes an accumulator on
 // the thread's stack, `hook.add(acc, j, slot, xij, r2, V_j)` (slot: the pair's neighbour-list
-// slot, for KernelGradient::factor and value; r2 = |x_ij|^2) sees every neighbour of a fluid i (solid
-// ones too), and `hook.finish(i, acc)` runs once per owned particle after the sums.
+// slot, for KernelGradient::factor and value; r2 = |x_ij|^2) sees every neighbour of a fluid i
+// (solid ones too), and `hook.finish(i, acc)` runs once per owned particle after the sums.
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdint>
-
-#include <Eigen/LU>
 
 #include "physics/effects.hpp"
 #include "physics/formulas.hpp"
@@ -49,6 +48,11 @@ class DensityGradientSum {
     gr_ += Vj * (rho_j - rho_i_) * g;
     if (renorm_) A_ -= Vj * g * xij.transpose();
   }
+  // The same for a neighbour known to be fluid of i's material (State::uniform_fluid).
+  RHEO_INLINE void add_same_material(const V& xij, const V& g, double Vj, double rho_j) {
+    gr_ += Vj * (rho_j - rho_i_) * g;
+    if (renorm_) A_ -= Vj * g * xij.transpose();
+  }
   // Inverts A; leaves the gradient uncorrected where A is singular (isolated particles).
   V value() const {
     if (renorm_ && std::abs(A_.determinant()) > 1e-3) return A_.inverse() * gr_;
@@ -82,22 +86,43 @@ void Gradients::compute(State& st, Hook& hook) const {
     if (p.phase[i] == Phase::fluid) {
       const V xi = head<D>(p.x[i]), vi = head<D>(p.v[i]);
       DensityGradientSum<D> grho(st, i, renorm);
-      for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-        const std::uint32_t j = st.neighbors[q];
-        const bool fluid_j = p.phase[j] == Phase::fluid;
-        const V xij = xi - head<D>(p.x[j]);
-        const double r2 = xij.squaredNorm();
-        hook.add(acc, j, q, xij, r2, vol[j]);
-        // Without walls, solid neighbours carry no meaningful fluid state.
-        if (!fluid_j && !walls) continue;
-        const V g = grad.template at_slot<D>(i, q, xij, r2);
-        const double Vj = vol[j];
-        if (do_v) {
-          const V vj = fluid_j ? head<D>(p.v[j])
-                               : formula::ghost_velocity<V>(head<D>(p.v[j]), vi, p.chi[j], p.chi[i], h);
-          gv += Vj * (vj - vi) * g.transpose();
+      if (st.uniform_fluid(i)) {
+        // The bulk (as in the force pass): every neighbour fluid of i's material, so no ghost
+        // velocities and no per-pair phase or material tests; the same arithmetic.
+        const Vec* __restrict X = p.x.data();
+        const Vec* __restrict Vel = p.v.data();
+        const double* __restrict Rho = do_rho ? p.rho.data() : nullptr;
+        const double* __restrict Vol = vol.data();
+        const std::uint32_t* __restrict Jq = st.neighbors.pair_j();
+        for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+          const std::uint32_t j = Jq[q];
+          const V xij = xi - head<D>(X[j]);
+          const double r2 = xij.squaredNorm();
+          const double Vj = Vol[j];
+          hook.add(acc, j, q, xij, r2, Vj);
+          const V g = grad.template at_slot<D>(i, q, xij, r2);
+          if (do_v) gv += Vj * (head<D>(Vel[j]) - vi) * g.transpose();
+          if (do_rho) grho.add_same_material(xij, g, Vj, Rho[j]);
         }
-        if (do_rho) grho.add(st, i, j, fluid_j, xij, g, Vj);
+      } else {
+        for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+          const std::uint32_t j = st.neighbors[q];
+          const bool fluid_j = p.phase[j] == Phase::fluid;
+          const V xij = xi - head<D>(p.x[j]);
+          const double r2 = xij.squaredNorm();
+          hook.add(acc, j, q, xij, r2, vol[j]);
+          // Without walls, solid neighbours carry no meaningful fluid state.
+          if (!fluid_j && !walls) continue;
+          const V g = grad.template at_slot<D>(i, q, xij, r2);
+          const double Vj = vol[j];
+          if (do_v) {
+            const V vj =
+                fluid_j ? head<D>(p.v[j])
+                        : formula::ghost_velocity<V>(head<D>(p.v[j]), vi, p.chi[j], p.chi[i], h);
+            gv += Vj * (vj - vi) * g.transpose();
+          }
+          if (do_rho) grho.add(st, i, j, fluid_j, xij, g, Vj);
+        }
       }
       if (do_rho) gr = grho.value();
     }
