@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Performance benchmark (issue 6): one command, one run, results in docs/performance.md.
 
-    scripts/benchmark.sh                                  # set up, install PySPH, run all (about 16 min)
+    scripts/benchmark.sh                                  # set up, install PySPH, run all (about 22 min)
     /usr/bin/python3 postprocess/benchmark.py             # the same, the project already built
     /usr/bin/python3 postprocess/benchmark.py --quick     # small sizes, one repetition (a smoke test)
     /usr/bin/python3 postprocess/benchmark.py --only stages,reference   # some sections

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets everything up (Debian packages incl. PySPH for the side-by-side runs, build) and runs the
-# performance benchmark, which writes docs/performance.md (about 18 minutes on 2 cores).
+# performance benchmark, which writes docs/performance.md (about 22 minutes on 2 cores).
 # Usage: scripts/benchmark.sh [postprocess/benchmark.py arguments, e.g. --quick or --only scale]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
