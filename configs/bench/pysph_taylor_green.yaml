@@ -13,7 +13,9 @@
 #  - fixed dt = 0.4 dx / (c0 + U) (2750 steps to t = 2; PySPH takes 0.25 dx / (c0 + U), 4400
 #    steps), with the leapfrog density update (effects.continuity.update, the default). Measured
 #    here, L1 speed error at t = 2 (1 thread): 0.1 dx/(c0+U) 1.51 %, 0.25 0.91 %, 0.4 0.66 %,
-#    0.5 0.79 %, 0.6 fails at step 150 (density 0.49 rho0). The split update of MODEL.md section
+#    0.5 0.79 %, 0.6 fails at step 150 (density 0.49 rho0). (Single runs: at 0.4 the measure
+#    moves between 0.72 % and 0.88 % when dt changes by a relative 1e-11 to 5e-11, the
+#    rounding of the single-precision kernel factor; with the factor in double 0.65-0.67 %.) The split update of MODEL.md section
 #    10 needs 0.1 (1.08 %) and blows up at 0.25 (ARCHITECTURE.md says why);
 #  - density diffusion xi = 0.3 h c0 (0.18; the reference scene's 0.3 with h = 3, c = 1 scaled):
 #    with the default 0.1 h c0 / 3 the velocity noise grows from t = 1.2 (L1 error 29 % at t = 2).
