@@ -36,14 +36,9 @@ RHEO_INLINE double artificial_viscosity_q(const V& u_tilde, const V& xij, double
   return zeta * (-2.0 * c_mean * mu + mu * mu);
 }
 
-// Morris et al. 1997 viscous force factor: 2 eta V_i V_j (x_ij . grad W)/r^2, times v_ij
-// (r2 = r^2).
-template <class V>
-RHEO_INLINE double morris_factor(double eta, double Vi, double Vj, const V& xij, const V& gW,
-                            double r2) {
-  return 2.0 * eta * Vi * Vj * xij.dot(gW) / r2;
-}
-// The same from x_ij . grad W / r^2 (for the plain kernel that is dW/dr / r: no division).
+// Morris et al. 1997 viscous force factor 2 eta V_i V_j (x_ij . grad W_ij) / r^2, times v_ij,
+// from xg_over_r2 = (x_ij . grad W_ij) / r^2 (for the plain kernel that is dW/dr / r itself, the
+// stored pair factor: no division).
 RHEO_INLINE double morris_factor(double eta, double Vi, double Vj, double xg_over_r2) {
   return 2.0 * eta * Vi * Vj * xg_over_r2;
 }

@@ -3,6 +3,12 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+
 #include "io/scene.hpp"
 #include "tests/test_util.hpp"
 
@@ -275,6 +281,81 @@ time: {dt: 0.1, steps: 0}
     }
   }
   EXPECT_EQ(wrong, 0);
+}
+
+}  // namespace
+}  // namespace rheo
+
+namespace rheo {
+namespace {
+
+// The force, continuity and gradient passes have a fast loop for particles whose neighbours are
+// all fluid of their own material (State::uniform_fluid) next to the general loop. The same
+// fluid as one material, and split into two materials with identical properties, must evolve
+// alike: in the split box the particles along the two material boundaries take the general
+// loop, the rest the fast one. (Density diffusion is off: it acts only within a material, so it
+// would tell the two apart; everything else here is blind to material identity.) A term left out
+// of either copy moves the accelerations at O(1); only the summation order differs here.
+TEST(Engine, BulkFastPathAgreesWithTheGeneralLoop) {
+  const char* base = R"yaml(dimension: 2
+domain: {lo: [0, 0], hi: [16, 16], boundary: [periodic, periodic]}
+kernel: {type: quintic, support_radius: 3.0}
+materials:
+  fluid: {density: 1.0, sound_speed: 1.0, viscosity: 0.05, eos: {type: linear, background_pressure: 0.02}}
+  fluid2: {density: 1.0, sound_speed: 1.0, viscosity: 0.05, eos: {type: linear, background_pressure: 0.02}}
+bodies:
+BODIES
+effects:
+  continuity: {diffusion: 0.0}
+  pressure: {}
+  viscosity: {}
+  artificial_viscosity: {coefficient: 0.5}
+time: {dt: 0.1, steps: 30}
+)yaml";
+  const std::string body = R"yaml(    lattice: {type: square, spacing: 1.0, offset: 0.5}
+    velocity: {expression: ["0.05 * sin(2*pi*y/16) + 0.01", "0.04 * cos(2*pi*x/16)"]}
+)yaml";
+  auto scene = [&](const std::string& bodies) {
+    std::string text = base;
+    text.replace(text.find("BODIES\n"), 7, bodies);
+    return load_scene_text(text, "bulk.yaml");
+  };
+  const Scene one = scene("  - material: fluid\n    shape: {type: box, lo: [0, 0], hi: [16, 16]}\n" + body);
+  const Scene two = scene("  - material: fluid\n    shape: {type: box, lo: [0, 0], hi: [8, 16]}\n" + body +
+                          "  - material: fluid2\n    shape: {type: box, lo: [8, 0], hi: [16, 16]}\n" + body);
+  // Particles matched by where they started (ids follow the bodies, so they differ).
+  auto run_from = [](const Scene& sc, std::map<std::pair<long, long>, std::size_t>& by_start) {
+    auto sim = make_simulation(sc);
+    sim->setup();
+    std::map<std::uint64_t, std::pair<long, long>> start;
+    const Particles& p0 = sim->state().p;
+    for (std::size_t i = 0; i < p0.n_local; ++i)
+      start[p0.id[i]] = {std::lround(2.0 * p0.x[i][0]), std::lround(2.0 * p0.x[i][1])};
+    while (!sim->finished()) sim->step();
+    const Particles& p = sim->state().p;
+    for (std::size_t i = 0; i < p.n_local; ++i) by_start[start.at(p.id[i])] = i;
+    return sim;
+  };
+  std::map<std::pair<long, long>, std::size_t> ia, ib;
+  auto a = run_from(one, ia);
+  auto b = run_from(two, ib);
+  const Particles& pa = a->state().p;
+  const Particles& pb = b->state().p;
+  ASSERT_EQ(pa.n_local, 256u);
+  ASSERT_EQ(pb.n_local, 256u);
+  ASSERT_EQ(ia.size(), 256u);
+  double a_scale = 0.0, worst_a = 0.0, worst_v = 0.0, worst_rho = 0.0;
+  for (const auto& [key, i] : ia) {
+    const std::size_t j = ib.at(key);
+    a_scale = std::max(a_scale, pa.a[i].norm());
+    worst_a = std::max(worst_a, (pa.a[i] - pb.a[j]).norm());
+    worst_v = std::max(worst_v, (pa.v[i] - pb.v[j]).norm());
+    worst_rho = std::max(worst_rho, std::abs(pa.rho[i] - pb.rho[j]));
+  }
+  EXPECT_GT(a_scale, 1e-4);  // the forces are not trivially zero
+  EXPECT_LT(worst_a, 1e-10 * a_scale);
+  EXPECT_LT(worst_v, 1e-12);
+  EXPECT_LT(worst_rho, 1e-12);
 }
 
 }  // namespace
