@@ -106,11 +106,18 @@ class NeighborList {
  private:
   std::vector<std::size_t> offset_, cand_offset_;
   std::vector<std::uint32_t> j_, cand_j_;
-  // Resizes to `size`, growing the capacity by 5 % beyond it when it must grow (the pair count
-  // moves a little every step; the default doubling would hold up to twice the memory).
+  // Resizes to `size`, for contents that are written anew after it (the old ones are dropped),
+  // growing the capacity by 5 % beyond it when it must grow (the pair count moves a little every
+  // step; the default doubling would hold up to twice the memory). The old buffer is freed
+  // before the new one is taken: a reserve would copy into the new one with both alive, the
+  // peak of a 3D run (one list of 4 bytes a pair twice: about 400 B per particle at 100
+  // neighbours, heaptrack).
   template <class T>
   static void fit(std::vector<T>& v, std::size_t size) {
-    if (size > v.capacity()) v.reserve(size + size / 20);
+    if (size > v.capacity()) {
+      std::vector<T>().swap(v);
+      v.reserve(size + size / 20);
+    }
     v.resize(size);
   }
   void build_candidates(const Particles& p, double cutoff);
