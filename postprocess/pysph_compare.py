@@ -183,20 +183,29 @@ def pysph_frames(outdir, array):
     return out
 
 
-def rheo_run(rheo, scene, outdir, threads, sets, wait):
+def rheo_run(rheo, scene, outdir, threads, sets, wait, reps=1):
+    """Runs rheo `reps` times (the same output each time: the runs are deterministic) and keeps
+    the run of median loop time: a PySPH run lasts minutes and averages over the host's drift,
+    a rheo run of seconds samples it, so one short run would be a lottery."""
     cmd = [rheo, "run", scene, "-o", outdir, "--force", "-q", "--no-progress", "--threads", str(threads)]
     for s in sets:
         cmd += ["--set", s]
     os.makedirs(outdir, exist_ok=True)
-    code, wall, cpu, busy = run_timed(cmd, outdir + ".stdout.txt", None, wait)
-    if code != 0:
-        raise RuntimeError("rheo failed on %s (exit %d), see %s/log.txt" % (scene, code, outdir))
-    lines = open(os.path.join(outdir, "log.txt")).read().splitlines()
-    stages = stage_rows(lines)
-    s = summary(lines)
-    loop, steps = s.get("total_wall_s", float("nan")), s.get("steps", 0)
-    return dict(loop_wall_s=loop, process_wall_s=wall, cpu_s=cpu, other_cores_before=busy["before"],
-                other_cores_during=busy["during"], steps=steps, stages=stages)
+    runs = []
+    for _ in range(max(1, reps)):
+        code, wall, cpu, busy = run_timed(cmd, outdir + ".stdout.txt", None, wait)
+        if code != 0:
+            raise RuntimeError("rheo failed on %s (exit %d), see %s/log.txt" % (scene, code, outdir))
+        lines = open(os.path.join(outdir, "log.txt")).read().splitlines()
+        stages = stage_rows(lines)
+        s = summary(lines)
+        loop, steps = s.get("total_wall_s", float("nan")), s.get("steps", 0)
+        runs.append(dict(loop_wall_s=loop, process_wall_s=wall, cpu_s=cpu, other_cores_before=busy["before"],
+                         other_cores_during=busy["during"], steps=steps, stages=stages))
+    ordered = sorted(runs, key=lambda r: r["loop_wall_s"])
+    res = dict(ordered[len(ordered) // 2])
+    res["loop_wall_runs"] = [r["loop_wall_s"] for r in runs]
+    return res
 
 
 def rheo_frames(outdir):
@@ -264,7 +273,7 @@ def taylor_green(args, out):
         sets += ["bodies.0.lattice.spacing=%r" % (1.0 / nx), "kernel.support_radius=%r" % (3.0 / nx),
                  "time.dt=%r" % (0.4 / ((C0 + U) * nx)), "effects.continuity.diffusion=%r" % (9.0 / nx)]
     rd = os.path.join(out, "rheo_taylor_green")
-    res = rheo_run(args.rheo, scene, rd, th, sets, args.wait_quiet)
+    res = rheo_run(args.rheo, scene, rd, th, sets, args.wait_quiet, args.rheo_reps)
     t, x, d = rheo_frames(rd)[-1]
     m = np.ones(len(x))  # equal masses
     err = tg_errors(t, x[:, 0], x[:, 1], d["velocity"][:, 0], d["velocity"][:, 1], m)
@@ -295,7 +304,7 @@ def dam_break(args, out):
                      error=max(abs(r[3]) for r in fr) if fr else float("nan"), front=fr, **res))
     scene = os.path.join(ROOT, "configs", "bench", "pysph_dam_break.yaml")
     rd = os.path.join(out, "rheo_dam_break")
-    res = rheo_run(args.rheo, scene, rd, th, ["time.end_time=%r" % tf], args.wait_quiet)
+    res = rheo_run(args.rheo, scene, rd, th, ["time.end_time=%r" % tf], args.wait_quiet, args.rheo_reps)
     frames = rheo_frames(rd)
     fr = front_rows([(t, x[d["phase"] == 0, 0]) for t, x, d in frames])
     t_end, x, d = frames[-1]
@@ -352,7 +361,9 @@ def markdown(rows, args, started, where, argv):
           "Run on %s, %s, `%s`." % (where, started, " ".join(["pysph_compare.py"] + argv)), "",
           "`loop_wall_s`: each code's own time of its time loop with output writing (PySPH's "
           "\"Run took\", rheo's \"total (wall)\"), excluding start-up, set-up and PySPH's Cython "
-          "compilation (a two-step warm-up run first). `process_wall_s`: start to exit. `cpu_s`: "
+          "compilation (a two-step warm-up run first); rheo's is the median of its runs (listed below: "
+          "a rheo run of seconds samples the host's drift, a PySPH run of a minute averages it). "
+          "`process_wall_s`: start to exit. `cpu_s`: "
           "user + system CPU of the process. `other_cores_during`: cores kept busy by other "
           "processes during the run, on average (all busy cores less the run's own CPU time; the "
           "timings are only comparable when it is about 0). "
@@ -377,6 +388,9 @@ def notes(rows):
             md.append("- %s, %s: worst front error %+.4f at T = %.3f (Z = %.3f, experiment %.3f), "
                       "%d frames with T <= 2.5; %s." % (r["code"], r["scene"], worst[3], worst[0], worst[1],
                                                         worst[2], len(r["front"]), r["scheme"]))
+        if r.get("loop_wall_runs") and len(r["loop_wall_runs"]) > 1:
+            md.append("- rheo %s: loop wall of its %d runs %s s, the median kept." % (
+                r["scene"], len(r["loop_wall_runs"]), ", ".join("%.2f" % x for x in r["loop_wall_runs"])))
         if r.get("stages"):
             tot = sum(s for _, s in r["stages"] if _ != "total (wall)")
             parts = ", ".join("%s %.0f%%" % (n, 100 * s / tot) for n, s in r["stages"]
@@ -398,6 +412,7 @@ def main():
     ap.add_argument("--rheo", default=os.path.join(ROOT, "build", "rheo"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "pysph-compare"))
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--rheo-reps", type=int, default=3, help="rheo runs per scene, the median kept (--quick: 1)")
     ap.add_argument("--nx", type=int, default=None, help="Taylor-Green particles across (default 50, PySPH's)")
     ap.add_argument("--tg-tf", type=float, default=None, help="Taylor-Green end time (default 2)")
     ap.add_argument("--dam-tf", type=float, default=None,
@@ -439,6 +454,7 @@ def main():
         args.dam_tf = 0.02 if args.quick else 0.7
     if args.quick:
         args.dam_pfreq = min(args.dam_pfreq, 20)
+        args.rheo_reps = 1
     os.makedirs(args.out, exist_ok=True)
     started = time.strftime("%Y-%m-%d %H:%M")
     rows, failed = [], []
