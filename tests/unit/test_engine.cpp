@@ -283,12 +283,6 @@ time: {dt: 0.1, steps: 0}
   EXPECT_EQ(wrong, 0);
 }
 
-}  // namespace
-}  // namespace rheo
-
-namespace rheo {
-namespace {
-
 // The force, continuity and gradient passes have a fast loop for particles whose neighbours are
 // all fluid of their own material (State::uniform_fluid) next to the general loop. The same
 // fluid as one material, and split into two materials with identical properties, must evolve
