@@ -90,23 +90,7 @@ CellGrid make_grid(const Particles& p, double cell_size) {
 std::vector<std::size_t> NeighborList::cell_order(const Particles& p, double cell_size) {
   const CellGrid g = make_grid(p, cell_size);
   std::vector<std::int64_t> key(p.n_local);
-  if (p.dim == 3) {
-    // Pencils along z of kTile x kTile cells, cells row-major within a pencil's layer: the
-    // neighbours of a particle lie in the cell layers z - 1 .. z + 1, so a particle's data is
-    // reused while the loop crosses two layers: of the pencil (2 x 64 cells, within the L2
-    // cache) rather than of the whole box (row-major: 2 n_x n_y cells, tens of MB at 1e6).
-    constexpr std::int64_t kTile = 8;
-    const std::int64_t ntx = (g.n[0] + kTile - 1) / kTile;
-    for (std::size_t i = 0; i < p.n_local; ++i) {
-      std::int64_t c[3];
-      for (int a = 0; a < 3; ++a)
-        c[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x[i][a] - g.lo[a]) * g.inv), 0, g.n[a] - 1);
-      const std::int64_t pencil = (c[1] / kTile) * ntx + c[0] / kTile;
-      key[i] = ((pencil * g.n[2] + c[2]) * kTile + c[1] % kTile) * kTile + c[0] % kTile;
-    }
-  } else {
-    for (std::size_t i = 0; i < p.n_local; ++i) key[i] = g.cell(p.x[i], p.dim);
-  }
+  for (std::size_t i = 0; i < p.n_local; ++i) key[i] = g.cell(p.x[i], p.dim);
   std::vector<std::size_t> order(p.n_local);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
