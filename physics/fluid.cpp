@@ -92,7 +92,7 @@ void DensitySummation::pre_force(State& st) {
     if (p.phase[i] != Phase::fluid) return;
     double rho = p.m[i] * k.W0();
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors[q];
+      const std::uint32_t j = st.neighbors.j(i, q);
       const double mj = s_.same_mass ? p.m[i] : p.m[j];
       rho += mj * k.W((p.x[i] - p.x[j]).norm());
     }
@@ -245,7 +245,7 @@ void FluidForces::force(State& st) {
       const double* __restrict Eta = viscous ? p.eta.data() : nullptr;
       const Mat* __restrict Gv = recon ? p.grad_v.data() : nullptr;
       const double* __restrict Vol = vol.data();
-      const std::uint32_t* __restrict Jq = st.neighbors.pair_j();
+      const std::uint32_t* __restrict Jq = st.neighbors.js(i);
       const bool stored = plain_i && st.neighbors.has_pair_values();
       const float* __restrict Fac = stored ? st.neighbors.kernel_factors() : nullptr;
       const std::size_t q0 = st.neighbors.begin(i), q1 = st.neighbors.end(i);
@@ -290,7 +290,7 @@ void FluidForces::force(State& st) {
     ContinuityRate<D> rate(st, grad, i, s_.diffusion, continuity && antuono);
     DensityGradientSum<D> grho(st, i, renorm);
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors[q];
+      const std::uint32_t j = st.neighbors.j(i, q);
       const bool fluid_j = p.phase[j] == Phase::fluid;
       if (!fluid_i && !fluid_j) continue;  // solid pairs: bonds and contact, not SPH
       const V xij = xi - head<D>(p.x[j]);
@@ -365,7 +365,7 @@ void Continuity::advance(State& st) {
       const double* __restrict Rho = p.rho.data();
       const Vec* __restrict Grho = rate.antuono() ? p.grad_rho.data() : nullptr;
       const double* __restrict Vol = vol.data();
-      const std::uint32_t* __restrict Jq = st.neighbors.pair_j();
+      const std::uint32_t* __restrict Jq = st.neighbors.js(i);
       const double rho_i = p.rho[i], rho0 = st.rho0(i);
       const bool stored = grad.plain(i) && st.neighbors.has_pair_values();
       const float* __restrict Fac = stored ? st.neighbors.kernel_factors() : nullptr;
@@ -387,7 +387,7 @@ void Continuity::advance(State& st) {
       return;
     }
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors[q];
+      const std::uint32_t j = st.neighbors.j(i, q);
       const V xij = xi - head<D>(p.x[j]);
       const double r2 = xij.squaredNorm();
       rate.add(st, i, j, q, xij, r2, grad.template at_slot<D>(i, q, xij, r2), vol[j], v_i, head<D>(p.v[j]));

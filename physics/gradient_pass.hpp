@@ -93,7 +93,7 @@ void Gradients::compute(State& st, Hook& hook) const {
         const Vec* __restrict Vel = p.v.data();
         const double* __restrict Rho = do_rho ? p.rho.data() : nullptr;
         const double* __restrict Vol = vol.data();
-        const std::uint32_t* __restrict Jq = st.neighbors.pair_j();
+        const std::uint32_t* __restrict Jq = st.neighbors.js(i);
         for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
           const std::uint32_t j = Jq[q];
           const V xij = xi - head<D>(X[j]);
@@ -106,7 +106,7 @@ void Gradients::compute(State& st, Hook& hook) const {
         }
       } else {
         for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-          const std::uint32_t j = st.neighbors[q];
+          const std::uint32_t j = st.neighbors.j(i, q);
           const bool fluid_j = p.phase[j] == Phase::fluid;
           const V xij = xi - head<D>(p.x[j]);
           const double r2 = xij.squaredNorm();

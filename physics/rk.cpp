@@ -51,8 +51,8 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
     V w1 = V::Zero();
     MatD<D> w2 = MatD<D>::Zero();
     for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
-      const V xij = xi - head<D>(p.x[nbr[q]]);
-      const double w = volume[nbr[q]] * kv.value(q, xij.squaredNorm());
+      const V xij = xi - head<D>(p.x[nbr.j(i, q)]);
+      const double w = volume[nbr.j(i, q)] * kv.value(q, xij.squaredNorm());
       const V sc = xij * inv_h;
       w0 += w;
       w1 += w * sc;
@@ -64,7 +64,7 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
   } else {
     double H[NB];
     for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
-      const std::uint32_t j = nbr[q];
+      const std::uint32_t j = nbr.j(i, q);
       const V xij = xi - head<D>(p.x[j]);
       const double w = volume[j] * kv.value(q, xij.squaredNorm());
       rk_basis<D>(2, V(xij * inv_h), H);
@@ -104,7 +104,7 @@ std::size_t rk_coefficients(Particles& p, const std::vector<double>& volume, con
       // Free surface (see RKSettings::surface_divr): the plain kernel.
       double divr = 0.0;
       for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
-        const std::uint32_t j = nbr[q];
+        const std::uint32_t j = nbr.j(i, q);
         const double r2 = (xi - head<D>(p.x[j])).squaredNorm();
         divr -= volume[j] * kv.factor(q, r2) * r2;
       }
@@ -118,7 +118,7 @@ std::size_t rk_coefficients(Particles& p, const std::vector<double>& volume, con
       double S = volume[i] * k.W0();
       V gamma = V::Zero();
       for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
-        const std::uint32_t j = nbr[q];
+        const std::uint32_t j = nbr.j(i, q);
         const V xij = xi - head<D>(p.x[j]);
         const double r2 = xij.squaredNorm();
         S += volume[j] * kv.value(q, r2);

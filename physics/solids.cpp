@@ -89,7 +89,7 @@ void Bonds::bond_initial_bodies(State& st) {
     const double rb = s_.bond_radius[static_cast<std::size_t>(p.material[i])];
     if (rb <= 0.0) continue;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const auto j = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(p.id[st.neighbors[q]])]);
+      const auto j = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(p.id[st.neighbors.j(i, q)])]);
       if (j <= i || p.phase[j] != Phase::solid) continue;
       if (s_.initial_body[static_cast<std::size_t>(p.id[j])] != body_i) continue;
       const double r = separation(st, i, j).norm();
@@ -146,7 +146,7 @@ void Bonds::post_drift(State& st) {
     } else {  // froze: bond, stress-free, to every solid neighbour within both bond radii
       const double rb = s_.bond_radius[static_cast<std::size_t>(p.material[i])];
       for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-        const auto j = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(p.id[st.neighbors[q]])]);
+        const auto j = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(p.id[st.neighbors.j(i, q)])]);
         if (p.phase[j] != Phase::solid) continue;
         const double r = separation(st, i, j).norm();
         if (r <= std::min(rb, s_.bond_radius[static_cast<std::size_t>(p.material[j])])) add_bond(p, i, j, r);
@@ -228,7 +228,7 @@ void SolidContact::force(State& st) {
     if (p.phase[i] != Phase::solid || p.motion[i] != Motion::free) return;
     Vec F = Vec::Zero();
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors[q];
+      const std::uint32_t j = st.neighbors.j(i, q);
       if (p.phase[j] != Phase::solid) continue;
       const ContactLaw& law = t_.at(p.material[i], p.material[j]);
       const Vec xij = p.x[i] - p.x[j];
@@ -258,7 +258,7 @@ void SolidContact::diagnostics(const State& st, Diagnostics& d) const {
   for (std::size_t i = 0; i < p.n_local; ++i) {
     if (p.phase[i] != Phase::solid) continue;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors[q];
+      const std::uint32_t j = st.neighbors.j(i, q);
       if (p.phase[j] != Phase::solid || p.id[j] < p.id[i]) continue;
       if (bonded && p.bonds[i].find(p.id[j]) >= 0) continue;
       energy += t_.at(p.material[i], p.material[j]).energy((p.x[i] - p.x[j]).norm());

@@ -22,7 +22,7 @@ void SurfaceDetection::classify(State& st) {
     V gradC = V::Zero();
     const V xi = head<D>(p.x[i]);
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors[q];
+      const std::uint32_t j = st.neighbors.j(i, q);
       const V xij = xi - head<D>(p.x[j]);
       const V g = grad.factor(q, xij.squaredNorm()) * xij;  // the plain kernel
       const double Vj = vol[j];
@@ -49,7 +49,7 @@ void SurfaceDetection::pre_force(State& st) {
   for_each_owned(p, [&](std::size_t i) {
     if (p.surface[i] != SurfaceClass::bulk) return;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      if (p.surface[st.neighbors[q]] == SurfaceClass::surface) {
+      if (p.surface[st.neighbors.j(i, q)] == SurfaceClass::surface) {
         cls[i] = SurfaceClass::layer;
         break;
       }

@@ -29,7 +29,7 @@ void HeatConduction::force(State& st) {
     const double ki = law(st, i).conductivity;
     double q = 0.0;
     for (std::size_t n = st.neighbors.begin(i); n < st.neighbors.end(i); ++n) {
-      const std::uint32_t j = st.neighbors[n];
+      const std::uint32_t j = st.neighbors.j(i, n);
       const double r2 = (p.x[i] - p.x[j]).squaredNorm();
       const double kij = formula::pair_conductivity(ki, law(st, j).conductivity, harmonic_);
       q += formula::heat_flow(Vi, st.volume(j), kij, p.T[i], p.T[j], grad.factor(n, r2));

@@ -25,14 +25,14 @@ void Walls::pre_force(State& st) {
     // evaluations needed (most particles of a tank scene).
     bool mixed = false;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i) && !mixed; ++q)
-      mixed = p.phase[st.neighbors[q]] != p.phase[i];
+      mixed = p.phase[st.neighbors.j(i, q)] != p.phase[i];
     if (!mixed) {
       p.chi[i] = 1.0;
       return;
     }
     double all = k.W0(), same = k.W0();
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors[q];
+      const std::uint32_t j = st.neighbors.j(i, q);
       const double w = kv.value(q, (p.x[i] - p.x[j]).squaredNorm());
       all += w;
       if (p.phase[j] == p.phase[i]) same += w;
@@ -56,7 +56,7 @@ void Walls::pre_force(State& st) {
     double num = 0.0, den = 0.0;
     bool other_law = false;  // a fluid neighbour whose law is not the wall's own
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors[q];
+      const std::uint32_t j = st.neighbors.j(i, q);
       if (p.phase[j] != Phase::fluid) continue;
       if (!same_eos[static_cast<std::size_t>(p.material[j]) * nm + static_cast<std::size_t>(p.material[i])]) other_law = true;
       const Vec xsf = p.x[i] - p.x[j];
@@ -84,7 +84,7 @@ void Walls::pre_force(State& st) {
         // the heavy fluid sinks through the floor.
         double ratio = 0.0;
         for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-          const std::uint32_t j = st.neighbors[q];
+          const std::uint32_t j = st.neighbors.j(i, q);
           if (p.phase[j] != Phase::fluid) continue;
           const Material& mf = st.materials[static_cast<std::size_t>(p.material[j])];
           ratio += kv.value(q, (p.x[i] - p.x[j]).squaredNorm()) * mf.eos.density(p.P[i]) / mf.rho0;

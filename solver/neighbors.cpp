@@ -165,7 +165,11 @@ void NeighborList::build_candidates(const Particles& p, double cutoff) {
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = cand_offset_[i];
     visit(i, [&](std::uint32_t j) { cand_j_[k++] = j; });
+    // Ascending j (owned particles are cell-ordered, so this mostly moves the halo images).
+    std::sort(cand_j_.begin() + static_cast<std::ptrdiff_t>(cand_offset_[i]), cand_j_.begin() + static_cast<std::ptrdiff_t>(k));
   }
+  // One run per particle: the refilter reads the candidates as "pairs, then the rest".
+  offset_ = cand_offset_;
 }
 
 void NeighborList::compact(const Particles& p, double support) { compact(p, support, NoPairValues{}); }

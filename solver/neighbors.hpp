@@ -43,12 +43,15 @@ class Halo {
   std::vector<Vec> shift_;
 };
 
-// Neighbour lists of owned particles: the neighbours of i are j[begin(i)] .. j[end(i) - 1], in a
-// fixed order (cells scanned in index order, particles in storage order), so the sums built
-// from them do not depend on the thread count. The lists are packed (one slot per pair, not per
-// candidate): a refilter counts each particle's pairs, sums the counts, then writes; the
-// packing keeps the lists and the kernel values stored with them within the memory budget in
-// 3D, where the candidates within h + skin outnumber the pairs by half.
+// Neighbour lists of owned particles. The candidates of i (the particles within support + skin
+// at the last build) are one slice of a candidate array, and a refilter partitions that slice in
+// place: the pairs now within the support first, the rest after them, each part in ascending j.
+// The pairs of i are slots begin(i) .. end(i) - 1, packed (one slot per pair, not per
+// candidate), and slot q's neighbour is js(i)[q]: the pair list is not a second copy of the j
+// indices (in 3D that copy was a fifth of the memory, 4 bytes a pair: about 440 B per particle
+// at 104 neighbours). The order is ascending j, a function of the positions alone, so the sums
+// built from it depend neither on the thread count nor on the history of refilters (a restart
+// rebuilds the same lists).
 class NeighborList {
  public:
   // Builds the candidate list within `cutoff` (support + skin) and the list within `support`.
@@ -69,13 +72,18 @@ class NeighborList {
 
   std::size_t begin(std::size_t i) const { return offset_[i]; }
   std::size_t end(std::size_t i) const { return offset_[i + 1]; }
-  std::uint32_t operator[](std::size_t k) const { return j_[k]; }
   std::size_t count(std::size_t i) const { return offset_[i + 1] - offset_[i]; }
+  // The neighbours of i, indexed by slot: js(i)[q] for q in begin(i) .. end(i) - 1 (the pointer
+  // is i's candidate slice shifted back by begin(i); it stays inside the array, as a pair slot
+  // never runs ahead of its candidate slot). For the hot loops: one pointer per particle.
+  const std::uint32_t* js(std::size_t i) const { return cand_j_.data() + (cand_offset_[i] - offset_[i]); }
+  // Neighbour j of i's slot q (q in begin(i) .. end(i) - 1).
+  std::uint32_t j(std::size_t i, std::size_t q) const { return cand_j_[cand_offset_[i] + (q - offset_[i])]; }
 
   std::size_t pairs() const { return offset_.empty() ? 0 : offset_.back(); }
   std::size_t bytes() const {
-    return (offset_.capacity() + cand_offset_.capacity()) * sizeof(std::size_t) +
-           (j_.capacity() + cand_j_.capacity() + factor_.capacity()) * 4 + value_.capacity() * 8;
+    return (offset_.capacity() + cand_offset_.capacity() + next_offset_.capacity()) * sizeof(std::size_t) + moved_.capacity() +
+           (cand_j_.capacity() + factor_.capacity()) * 4 + value_.capacity() * 8;
   }
 
   // Kernel values of each listed pair, stored in the pair's slot when the lists are built or
@@ -94,9 +102,8 @@ class NeighborList {
   bool has_pair_values() const { return values_ready_; }
   bool has_kernel_values() const { return values_ready_ && keep_values_; }
   float kernel_factor(std::size_t k) const { return factor_[k]; }
-  // The arrays themselves, for the hot loops (raw pointers, so the compiler keeps them in
-  // registers): neighbour j of slot k, and its factor (has_pair_values()).
-  const std::uint32_t* pair_j() const { return j_.data(); }
+  // The factors themselves, for the hot loops (a raw pointer, so the compiler keeps it in a
+  // register; has_pair_values()).
   const float* kernel_factors() const { return factor_.data(); }
   double kernel_value(std::size_t k) const { return value_[k]; }
 
@@ -105,13 +112,15 @@ class NeighborList {
 
  private:
   std::vector<std::size_t> offset_, cand_offset_;
-  std::vector<std::uint32_t> j_, cand_j_;
+  std::vector<std::uint32_t> cand_j_;
+  std::vector<std::size_t> next_offset_;  // the refilter's new offsets (it reads the old ones)
+  std::vector<std::uint8_t> moved_;       // the refilter's scratch: i's pairs changed
   // Resizes to `size`, for contents that are written anew after it (the old ones are dropped),
   // growing the capacity by 5 % beyond it when it must grow (the pair count moves a little every
   // step; the default doubling would hold up to twice the memory). The old buffer is freed
   // before the new one is taken: a reserve would copy into the new one with both alive, the
-  // peak of a 3D run (one list of 4 bytes a pair twice: about 400 B per particle at 100
-  // neighbours, heaptrack).
+  // peak of a 3D run (heaptrack, when the pair list was a copy of the j indices: one list of 4
+  // bytes a pair twice, about 400 B per particle at 100 neighbours).
   template <class T>
   static void fit(std::vector<T>& v, std::size_t size) {
     if (size > v.capacity()) {
@@ -123,11 +132,6 @@ class NeighborList {
   void build_candidates(const Particles& p, double cutoff);
   template <int D, class F>
   void compact_dim(const Particles& p, double support, F& f);
-  void resize_values() {
-    fit(factor_, j_.size());
-    if (keep_values_) fit(value_, j_.size());
-    else std::vector<double>().swap(value_);
-  }
   std::vector<float> factor_;
   std::vector<double> value_;
   bool keep_values_ = false, values_ready_ = false;
@@ -153,42 +157,69 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
   auto dist2 = [&p](const Eigen::Matrix<double, D, 1>& xi, std::uint32_t j) {
     return (xi - p.x[j].template head<D>()).squaredNorm();
   };
-  offset_.assign(n + 1, 0);
+  next_offset_.assign(n + 1, 0);
+  moved_.assign(n, 0);
+  // Counts, and whether any candidate crossed the support since the last refilter (between
+  // builds, most particles' pairs stay the same from one step to the next).
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const Eigen::Matrix<double, D, 1> xi = p.x[i].template head<D>();
+    const std::uint32_t* cand = cand_j_.data() + cand_offset_[i];
+    const std::size_t m = cand_offset_[i + 1] - cand_offset_[i], first = offset_[i + 1] - offset_[i];
     std::size_t c = 0;
-    for (std::size_t k = cand_offset_[i]; k < cand_offset_[i + 1]; ++k) c += dist2(xi, cand_j_[k]) < r2_max;
-    offset_[i + 1] = c;
+    bool moved = false;
+    for (std::size_t k = 0; k < m; ++k) {
+      const bool inside = dist2(xi, cand[k]) < r2_max;
+      c += inside;
+      moved |= inside != (k < first);
+    }
+    next_offset_[i + 1] = c;
+    moved_[i] = moved;
   }
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
-  fit(j_, offset_[n]);
-  if constexpr (values) resize_values();
+  for (std::size_t i = 0; i < n; ++i) next_offset_[i + 1] += next_offset_[i];
+  if constexpr (values) {
+    fit(factor_, next_offset_[n]);
+    if (keep_values_) fit(value_, next_offset_[n]);
+    else std::vector<double>().swap(value_);
+  }
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> js;
+    std::vector<std::uint32_t> all, in, out;
     std::vector<double> r2;
 #pragma omp for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       const Eigen::Matrix<double, D, 1> xi = p.x[i].template head<D>();
-      const std::size_t b = cand_offset_[i], m = cand_offset_[i + 1] - b;
-      js.resize(m);
-      r2.resize(m);
-      std::size_t out = 0;
-      // Every candidate is written; the slot advances only for one inside the support.
-      for (std::size_t k = 0; k < m; ++k) {
-        const std::uint32_t j = cand_j_[b + k];
-        const double d2 = dist2(xi, j);
-        js[out] = j;
-        r2[out] = d2;
-        out += d2 < r2_max;
+      std::uint32_t* cand = cand_j_.data() + cand_offset_[i];
+      const std::size_t m = cand_offset_[i + 1] - cand_offset_[i];
+      std::size_t kept = offset_[i + 1] - offset_[i];
+      if (moved_[i]) {
+        // The slice is two ascending runs (the last refilter's pairs, then the rest): merged,
+        // it is the ascending candidate list of the build, partitioned anew.
+        all.resize(m);
+        std::merge(cand, cand + kept, cand + kept, cand + m, all.begin());
+        in.resize(m);
+        out.resize(m);
+        kept = 0;
+        // Every candidate is written to both parts; only its own part's slot advances.
+        for (std::size_t k = 0; k < m; ++k) {
+          const std::uint32_t j = all[k];
+          in[kept] = j;
+          out[k - kept] = j;
+          kept += dist2(xi, j) < r2_max;
+        }
+        std::copy(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(kept), cand);
+        std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(m - kept), cand + kept);
       }
-      std::copy(js.begin(), js.begin() + static_cast<std::ptrdiff_t>(out), j_.begin() + static_cast<std::ptrdiff_t>(offset_[i]));
-      if constexpr (values) f(r2.data(), factor_.data() + offset_[i], keep_values_ ? value_.data() + offset_[i] : nullptr, out);
+      if constexpr (values) {
+        r2.resize(kept);
+        for (std::size_t k = 0; k < kept; ++k) r2[k] = dist2(xi, cand[k]);
+        f(r2.data(), factor_.data() + next_offset_[i], keep_values_ ? value_.data() + next_offset_[i] : nullptr, kept);
+      }
     }
   }
+  offset_.swap(next_offset_);
   values_ready_ = values;
 }
 

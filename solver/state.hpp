@@ -45,7 +45,7 @@ struct State {
     const int m = p.material[i];
     bool uniform = p.phase[i] == Phase::fluid;
     for (std::size_t q = neighbors.begin(i); q < neighbors.end(i); ++q) {
-      const std::uint32_t j = neighbors[q];
+      const std::uint32_t j = neighbors.j(i, q);
       uniform &= (p.phase[j] == Phase::fluid) & (p.material[j] == m);
     }
     return uniform;

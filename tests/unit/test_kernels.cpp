@@ -138,7 +138,7 @@ Vec rk_gradient(const Cloud& c, int order, F&& f) {
   const std::size_t i = c.centre;
   Vec g = Vec::Zero();
   for (std::size_t q = c.nbr.begin(i); q < c.nbr.end(i); ++q) {
-    const std::size_t j = c.nbr[q];
+    const std::size_t j = c.nbr.j(i, q);
     const Vec xij = c.p.x[i] - c.p.x[j];
     g += c.V[j] * (f(c.p.x[j]) - f(c.p.x[i])) * grad(i, xij, xij.norm());
   }
@@ -157,7 +157,7 @@ TEST_P(RKTest, RK1ReproducesLinearGradients) {
   const KernelGradient plain(c.k, -1, nullptr, nullptr);
   Vec gp = Vec::Zero();
   for (std::size_t q = c.nbr.begin(c.centre); q < c.nbr.end(c.centre); ++q) {
-    const std::size_t j = c.nbr[q];
+    const std::size_t j = c.nbr.j(c.centre, q);
     const Vec xij = c.p.x[c.centre] - c.p.x[j];
     gp += c.V[j] * b.dot(c.p.x[j] - c.p.x[c.centre]) * plain(c.centre, xij, xij.norm());
   }
@@ -191,7 +191,7 @@ TEST_P(RKTest, RK0GradientOfConstantVanishes) {
   const KernelGradient grad(c.k, 0, &c.p.rk, &c.p.rk_fallback);
   Vec sum = Vec::Zero();
   for (std::size_t q = c.nbr.begin(c.centre); q < c.nbr.end(c.centre); ++q) {
-    const std::size_t j = c.nbr[q];
+    const std::size_t j = c.nbr.j(c.centre, q);
     const Vec xij = c.p.x[c.centre] - c.p.x[j];
     sum += c.V[j] * grad(c.centre, xij, xij.norm());
   }
@@ -207,7 +207,7 @@ TEST_P(RKTest, RK0GradientOfConstantVanishes) {
   // And it sums to one: S_i = sum_j V_j W_ij with the self term.
   double S = c.V[c.centre] * c.k.W0();
   for (std::size_t q = c.nbr.begin(c.centre); q < c.nbr.end(c.centre); ++q) {
-    const std::size_t j = c.nbr[q];
+    const std::size_t j = c.nbr.j(c.centre, q);
     S += c.V[j] * c.k.W((c.p.x[c.centre] - c.p.x[j]).norm());
   }
   EXPECT_NEAR(S * inv_s, 1.0, 1e-14);

@@ -34,7 +34,7 @@ PairSet from_list(const Particles& p, const NeighborList& n) {
   PairSet s;
   for (std::size_t i = 0; i < p.n_local; ++i)
     for (std::size_t q = n.begin(i); q < n.end(i); ++q) {
-      const auto inserted = s.insert({p.id[i], p.id[n[q]]});
+      const auto inserted = s.insert({p.id[i], p.id[n.j(i, q)]});
       EXPECT_TRUE(inserted.second) << "duplicate neighbour";
     }
   return s;
@@ -80,6 +80,58 @@ TEST(NeighborSearch, ClusteredCloud3D) { check(3, false, true, 4); }
 TEST(NeighborSearch, PeriodicCloud2D) { check(2, true, false, 5); }
 TEST(NeighborSearch, PeriodicCloud3D) { check(3, true, false, 6); }
 TEST(NeighborSearch, PeriodicClustered3D) { check(3, true, true, 7); }
+
+// The pairs are kept in the candidate slices, partitioned in place at each refilter. After many
+// refilters of a moving cloud the lists must hold exactly the pairs within the support, in
+// ascending j, and equal those of a list built at the first positions and refiltered once at
+// the last: the order may depend on the positions, never on the refilter history.
+TEST(NeighborList, RefiltersInPlaceKeepAscendingHistoryFreeOrder) {
+  for (int dim : {2, 3}) {
+    Domain d;
+    d.dim = dim;
+    d.hi = Vec(8, 7, dim == 3 ? 6 : 0);
+    Particles p;
+    p.dim = dim;
+    std::mt19937_64 rng(11 + dim);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < (dim == 2 ? 400 : 900); ++k) {
+      Vec x = Vec::Zero();
+      for (int a = 0; a < dim; ++a) x[a] = u(rng) * d.hi[a];
+      p.add(x, Vec::Zero(), 1.0, 0, Phase::fluid, Motion::free);
+    }
+    const double h = 1.5, cutoff = 2.5;  // skin 1: no particle moves half of it below
+    const Particles at_build = p;
+    NeighborList moving;
+    moving.build(p, cutoff, h);
+    std::normal_distribution<double> step(0.0, 0.03);
+    std::size_t crossings = 0;
+    for (int s = 0; s < 12; ++s) {
+      for (std::size_t i = 0; i < p.n_local; ++i)
+        for (int a = 0; a < dim; ++a) p.x[i][a] += step(rng);
+      const std::size_t before = moving.pairs();
+      moving.compact(p, h);
+      crossings += before != moving.pairs();
+    }
+    ASSERT_GT(crossings, 6u) << "the cloud must move pairs across the support";
+    NeighborList fresh;
+    fresh.build(at_build, cutoff, h);
+    fresh.compact(p, h);
+    EXPECT_EQ(from_list(p, moving), brute_force(p, d, h));
+    ASSERT_EQ(moving.pairs(), fresh.pairs());
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      ASSERT_EQ(moving.begin(i), fresh.begin(i));
+      ASSERT_EQ(moving.end(i), fresh.end(i));
+      const std::uint32_t* js = moving.js(i);
+      for (std::size_t q = moving.begin(i); q < moving.end(i); ++q) {
+        EXPECT_EQ(js[q], moving.j(i, q));
+        EXPECT_EQ(js[q], fresh.j(i, q)) << "particle " << i << " slot " << q;
+        if (q > moving.begin(i)) {
+          EXPECT_LT(js[q - 1], js[q]);
+        }
+      }
+    }
+  }
+}
 
 TEST(Halo, CopiesCarryShiftedPositionsAndFields) {
   Domain d;
