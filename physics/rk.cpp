@@ -51,8 +51,9 @@ bool moment_inverse(const Particles& p, const std::vector<double>& volume, const
     V w1 = V::Zero();
     MatD<D> w2 = MatD<D>::Zero();
     for (std::size_t q = nbr.begin(i); q < nbr.end(i); ++q) {
-      const V xij = xi - head<D>(p.x[nbr.j(i, q)]);
-      const double w = volume[nbr.j(i, q)] * kv.value(q, xij.squaredNorm());
+      const std::uint32_t j = nbr.j(i, q);
+      const V xij = xi - head<D>(p.x[j]);
+      const double w = volume[j] * kv.value(q, xij.squaredNorm());
       const V sc = xij * inv_h;
       w0 += w;
       w1 += w * sc;
