@@ -90,6 +90,8 @@ void PhaseChange::post_drift(State& st) {
   }
   froze_ += froze;
   melted_ += melted;
+  // The neighbourhood marks (uniform fluid, same phase) were made for the old phases.
+  if (froze + melted > 0) st.forget_neighbourhoods();
 }
 
 void PhaseChange::diagnostics(const State& st, Diagnostics& d) const {

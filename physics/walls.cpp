@@ -23,10 +23,7 @@ void Walls::pre_force(State& st) {
   for_each_owned(p, [&](std::size_t i) {
     // Away from the interface every neighbour has i's phase and chi is exactly 1: no kernel
     // evaluations needed (most particles of a tank scene).
-    bool mixed = false;
-    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i) && !mixed; ++q)
-      mixed = p.phase[st.neighbors.j(i, q)] != p.phase[i];
-    if (!mixed) {
+    if (st.same_phase_neighbourhood(i)) {
       p.chi[i] = 1.0;
       return;
     }

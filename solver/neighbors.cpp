@@ -1,6 +1,7 @@
 #include "solver/neighbors.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 
@@ -173,5 +174,10 @@ void NeighborList::build_candidates(const Particles& p, double cutoff) {
 }
 
 void NeighborList::compact(const Particles& p, double support) { compact(p, support, NoPairValues{}); }
+
+std::uint64_t NeighborList::next_version() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
 
 }  // namespace rheo

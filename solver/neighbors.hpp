@@ -81,6 +81,9 @@ class NeighborList {
   std::uint32_t j(std::size_t i, std::size_t q) const { return cand_j_[cand_offset_[i] + (q - offset_[i])]; }
 
   std::size_t pairs() const { return offset_.empty() ? 0 : offset_.back(); }
+  // Changes whenever the pairs may have (every build and refilter), for caches of list facts;
+  // unique across lists (a process-wide counter), so a cache never mistakes one list for another.
+  std::uint64_t version() const { return version_; }
   std::size_t bytes() const {
     return (offset_.capacity() + cand_offset_.capacity() + next_offset_.capacity()) * sizeof(std::size_t) + moved_.capacity() +
            (cand_j_.capacity() + factor_.capacity()) * 4 + value_.capacity() * 8;
@@ -135,6 +138,8 @@ class NeighborList {
   std::vector<float> factor_;
   std::vector<double> value_;
   bool keep_values_ = false, values_ready_ = false;
+  std::uint64_t version_ = 0;
+  static std::uint64_t next_version();
 };
 
 struct NoPairValues {
@@ -221,6 +226,7 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
   }
   offset_.swap(next_offset_);
   values_ready_ = values;
+  version_ = next_version();
 }
 
 }  // namespace rheo

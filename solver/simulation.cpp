@@ -90,6 +90,7 @@ void Simulation::rebuild_neighbors(bool force) {
       refresh_halo();  // same images, current positions and fields
       // The pairs within the support now, from the candidates, with their kernel factors.
       st_.neighbors.compact(p, h, kernel_factors());
+      st_.mark_neighbourhoods();
       return;
     }
   }
@@ -100,6 +101,7 @@ void Simulation::rebuild_neighbors(bool force) {
   }
   ++builds_;
   build_lists();
+  st_.mark_neighbourhoods();
   x_at_build_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_local));
 }
 
@@ -162,6 +164,7 @@ void Simulation::resume(const RunState& rs) {
     std::copy(now.begin(), now.end(), p.x.begin());
     refresh_halo();
     st_.neighbors.compact(p, st_.kernel.support(), kernel_factors());
+    st_.mark_neighbourhoods();
     x_at_build_ = exact ? rs.x_at_build : std::vector<Vec>(now.begin(), now.end());
   }
   for (std::size_t k = 0; k < effects_.size(); ++k) {

@@ -42,20 +42,50 @@ struct State {
   // fluid, where the pair loops take their fast path (no per-pair tests of phase and
   // material, no wall terms; the same arithmetic, so the same bits).
   bool uniform_fluid(std::size_t i) const {
-    const int m = p.material[i];
-    bool uniform = p.phase[i] == Phase::fluid;
-    for (std::size_t q = neighbors.begin(i); q < neighbors.end(i); ++q) {
-      const std::uint32_t j = neighbors.j(i, q);
-      uniform &= (p.phase[j] == Phase::fluid) & (p.material[j] == m);
-    }
-    return uniform;
+    if (marks_current()) return (marks_[i] & kUniformFluid) != 0;
+    return (scan(i) & kUniformFluid) != 0;
   }
+  // Whether every neighbour of i is in i's phase (away from any interface).
+  bool same_phase_neighbourhood(std::size_t i) const {
+    if (marks_current()) return (marks_[i] & kSamePhase) != 0;
+    return (scan(i) & kSamePhase) != 0;
+  }
+  // Both answers for every owned particle, from one scan of the lists: the simulation marks them
+  // after every neighbour update, and they hold until the lists change (the list's version) or
+  // a phase does (forget_neighbourhoods, called by the phase change). Until then each question
+  // scans i's list: the same answer, slower.
+  void mark_neighbourhoods() {
+    marks_.resize(p.n_local);
+    const auto n = static_cast<std::ptrdiff_t>(p.n_local);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) marks_[static_cast<std::size_t>(i)] = scan(static_cast<std::size_t>(i));
+    marks_version_ = neighbors.version();
+  }
+  void forget_neighbourhoods() { marks_.clear(); }
 
   // Kernel gradient for pair (i, j) seen from i, corrected when an RK kernel is in use.
   KernelGradient gradient() const {
     return KernelGradient(kernel, rk_order, p.rk.empty() ? nullptr : &p.rk,
                           p.rk_fallback.empty() ? nullptr : &p.rk_fallback, &neighbors);
   }
+
+ private:
+  static constexpr std::uint8_t kUniformFluid = 1, kSamePhase = 2;
+  std::uint8_t scan(std::size_t i) const {
+    const int m = p.material[i];
+    const Phase ph = p.phase[i];
+    bool uniform = ph == Phase::fluid, same = true;
+    const std::uint32_t* js = neighbors.js(i);
+    for (std::size_t q = neighbors.begin(i); q < neighbors.end(i); ++q) {
+      const std::uint32_t j = js[q];
+      same &= p.phase[j] == ph;
+      uniform &= (p.phase[j] == Phase::fluid) & (p.material[j] == m);
+    }
+    return static_cast<std::uint8_t>((uniform ? kUniformFluid : 0) | (same ? kSamePhase : 0));
+  }
+  bool marks_current() const { return marks_.size() == p.n_local && marks_version_ == neighbors.version(); }
+  std::vector<std::uint8_t> marks_;
+  std::uint64_t marks_version_ = 0;
 };
 
 }  // namespace rheo

@@ -33,6 +33,41 @@ TEST(Thermal, TemperatureFromEnergyHasTheLatentPlateau) {
   EXPECT_DOUBLE_EQ(t.energy(5.0, true), 14.0);
 }
 
+// The neighbourhood marks (State::mark_neighbourhoods) that the pair loops' bulk fast paths read
+// hold for the lists and phases they were made from: a particle that freezes must clear them,
+// or its fluid neighbours would still take the all-fluid loop. A new list clears them too.
+TEST(Thermal, PhaseChangeForgetsTheNeighbourhoodMarks) {
+  State st;
+  st.materials.resize(1);
+  st.materials[0].thermal = wax();
+  for (int k = 0; k < 5; ++k) st.p.add(Vec(k, 0, 0), Vec::Zero(), 1.0, 0, Phase::fluid, Motion::free);
+  st.p.allocate(Field::thermal);
+  for (std::size_t i = 0; i < st.p.n_local; ++i) st.p.e[i] = 20.0;  // liquid (plateau 10-14)
+  st.neighbors.build(st.p, 1.5);
+  st.mark_neighbourhoods();
+  for (std::size_t i = 0; i < st.p.n_local; ++i) {
+    EXPECT_TRUE(st.uniform_fluid(i));
+    EXPECT_TRUE(st.same_phase_neighbourhood(i));
+  }
+  st.p.e[2] = 1.0;  // freezes
+  PhaseChange(0.0).post_drift(st);
+  ASSERT_EQ(st.p.phase[2], Phase::solid);
+  for (std::size_t i : {1u, 2u, 3u}) {
+    EXPECT_FALSE(st.uniform_fluid(i)) << i;
+    EXPECT_FALSE(st.same_phase_neighbourhood(i)) << i;
+  }
+  EXPECT_TRUE(st.uniform_fluid(0));
+  EXPECT_TRUE(st.uniform_fluid(4));
+  // Marked again, then the phase is set back by hand and the list rebuilt: the marks are stale
+  // for the new list and are not used.
+  st.mark_neighbourhoods();
+  EXPECT_FALSE(st.uniform_fluid(1));
+  st.p.phase[2] = Phase::fluid;
+  st.neighbors.build(st.p, 1.5);
+  EXPECT_TRUE(st.uniform_fluid(1));
+  EXPECT_TRUE(st.same_phase_neighbourhood(2));
+}
+
 TEST(Thermal, PairConductivityMeans) {
   EXPECT_DOUBLE_EQ(formula::pair_conductivity(1.0, 3.0, false), 4.0);
   EXPECT_DOUBLE_EQ(formula::pair_conductivity(1.0, 3.0, true), 3.0);  // 2 x harmonic mean 1.5
