@@ -190,7 +190,7 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
   }
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> all, in, out;
+    std::vector<std::uint32_t> all, out;
     std::vector<double> r2;
 #pragma omp for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
@@ -201,27 +201,28 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
       std::size_t kept = offset_[i + 1] - offset_[i];
       if (moved_[i]) {
         // The slice is two ascending runs (the last refilter's pairs, then the rest): merged,
-        // it is the ascending candidate list of the build, partitioned anew.
+        // it is the ascending candidate list of the build, partitioned anew into the slice.
         all.resize(m);
         std::merge(cand, cand + kept, cand + kept, cand + m, all.begin());
-        in.resize(m);
         out.resize(m);
+        r2.resize(m);
         kept = 0;
         // Every candidate is written to both parts; only its own part's slot advances.
         for (std::size_t k = 0; k < m; ++k) {
           const std::uint32_t j = all[k];
-          in[kept] = j;
+          const double d2 = dist2(xi, j);
+          cand[kept] = j;
+          r2[kept] = d2;
           out[k - kept] = j;
-          kept += dist2(xi, j) < r2_max;
+          kept += d2 < r2_max;
         }
-        std::copy(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(kept), cand);
         std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(m - kept), cand + kept);
-      }
-      if constexpr (values) {
+      } else if constexpr (values) {
         r2.resize(kept);
         for (std::size_t k = 0; k < kept; ++k) r2[k] = dist2(xi, cand[k]);
-        f(r2.data(), factor_.data() + next_offset_[i], keep_values_ ? value_.data() + next_offset_[i] : nullptr, kept);
       }
+      if constexpr (values)
+        f(r2.data(), factor_.data() + next_offset_[i], keep_values_ ? value_.data() + next_offset_[i] : nullptr, kept);
     }
   }
   offset_.swap(next_offset_);
