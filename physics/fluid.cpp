@@ -72,6 +72,38 @@ class ContinuityRate {
     }
     diffusion_ += d;
   }
+  // Every pair of a bulk particle i (State::uniform_fluid) with the list's kernel factors f
+  // (grad W = f x_ij; x_ij . grad W / r^2 = f): add_same_material's arithmetic over slots
+  // q0 .. q1 - 1, with the sums and the loop's tests out of memory (the diffusion form a
+  // template argument).
+  template <bool Antuono>
+  RHEO_INLINE void add_bulk(const std::uint32_t* __restrict Jq, const float* __restrict Fac, std::size_t q0,
+                            std::size_t q1, const Vec* __restrict X, const Vec* __restrict Vel,
+                            const double* __restrict Rho, const Vec* __restrict Grho, const double* __restrict Vol,
+                            const V& xi, const V& v_i, double rho_i, double rho0) {
+    double div = div_v_, dif = diffusion_;
+    const bool diffuse = xi_ > 0.0;
+    for (std::size_t q = q0; q < q1; ++q) {
+      const std::uint32_t j = Jq[q];
+      const V xij = xi - head<D>(X[j]);
+      const double f = Fac[q];
+      const V g = f * xij;
+      const double Vj = Vol[j];
+      div += Vj * (head<D>(Vel[j]) - v_i).dot(g);
+      if (!diffuse) continue;
+      double d;
+      if constexpr (Antuono) {
+        const double psi = (Rho[j] - rho_i) + 0.5 * (grho_i_ + head<D>(Grho[j])).dot(xij);
+        d = -2.0 * xi_ * psi * f * Vj;
+      } else {
+        const double fluct = (Rho[j] - rho0) - (rho_i - rho0);
+        d = -2.0 * xi_ * Vj * fluct * f;
+      }
+      dif += d;
+    }
+    div_v_ = div;
+    diffusion_ = dif;
+  }
   bool antuono() const { return antuono_; }
   double rate(double rho_i) const { return -rho_i * div_v_ + diffusion_; }
 
@@ -369,6 +401,13 @@ void Continuity::advance(State& st) {
       const double rho_i = p.rho[i], rho0 = st.rho0(i);
       const bool stored = grad.plain(i) && st.neighbors.has_pair_values();
       const float* __restrict Fac = stored ? st.neighbors.kernel_factors() : nullptr;
+      if (stored) {
+        const std::size_t q0 = st.neighbors.begin(i), q1 = st.neighbors.end(i);
+        if (Grho) rate.template add_bulk<true>(Jq, Fac, q0, q1, X, Vel, Rho, Grho, Vol, xi, v_i, rho_i, rho0);
+        else rate.template add_bulk<false>(Jq, Fac, q0, q1, X, Vel, Rho, Grho, Vol, xi, v_i, rho_i, rho0);
+        p.drho[i] = rate.rate(p.rho[i]);
+        return;
+      }
       for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
         const std::uint32_t j = Jq[q];
         const V xij = xi - head<D>(X[j]);

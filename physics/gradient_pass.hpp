@@ -53,6 +53,14 @@ class DensityGradientSum {
     gr_ += Vj * (rho_j - rho_i_) * g;
     if (renorm_) A_ -= Vj * g * xij.transpose();
   }
+  // Sums taken outside (the stored-factor bulk loop of the gradient pass keeps them in scalar
+  // registers): adds them as if pair by pair from zero (0 + s is s exactly).
+  void add_sums(const V& gr, const MatD<D>& A) {
+    gr_ += gr;
+    if (renorm_) A_ += A;
+  }
+  bool renormalised() const { return renorm_; }
+  double rho_i() const { return rho_i_; }
   // Inverts A; leaves the gradient uncorrected where A is singular (isolated particles).
   V value() const {
     if (renorm_ && std::abs(A_.determinant()) > 1e-3) return A_.inverse() * gr_;
@@ -86,7 +94,57 @@ void Gradients::compute(State& st, Hook& hook) const {
     if (p.phase[i] == Phase::fluid) {
       const V xi = head<D>(p.x[i]), vi = head<D>(p.v[i]);
       DensityGradientSum<D> grho(st, i, renorm);
-      if (st.uniform_fluid(i)) {
+      const bool stored = grad.plain(i) && st.neighbors.has_pair_values();
+      if (stored && st.uniform_fluid(i)) {
+        // The bulk with the list's kernel factors, grad W = f x_ij: the sums in named scalars
+        // (as Eigen accumulators they stayed in memory, a store and a load per pair and term),
+        // the same products in the same order as the loop below, so the same bits.
+        const Vec* __restrict X = p.x.data();
+        const Vec* __restrict Vel = p.v.data();
+        const double* __restrict Rho = do_rho ? p.rho.data() : nullptr;
+        const double* __restrict Vol = vol.data();
+        const float* __restrict Fac = st.neighbors.kernel_factors();
+        const std::uint32_t* __restrict Jq = st.neighbors.js(i);
+        const bool ren = do_rho && grho.renormalised();
+        const double rho_i = grho.rho_i();
+        double sv[D][D] = {}, sr[D] = {}, sa[D][D] = {};
+        for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+          const std::uint32_t j = Jq[q];
+          const V xij = xi - head<D>(X[j]);
+          const double Vj = Vol[j];
+          hook.add(acc, j, q, xij, xij.squaredNorm(), Vj);
+          const double f = Fac[q];
+          double g[D];
+          for (int a = 0; a < D; ++a) g[a] = f * xij[a];
+          if (do_v) {
+            for (int a = 0; a < D; ++a) {
+              const double d = Vj * (Vel[j][a] - vi[a]);
+              for (int b = 0; b < D; ++b) sv[a][b] += d * g[b];
+            }
+          }
+          if (do_rho) {
+            const double s = Vj * (Rho[j] - rho_i);
+            for (int a = 0; a < D; ++a) sr[a] += s * g[a];
+            if (ren) {
+              for (int a = 0; a < D; ++a) {
+                const double vg = Vj * g[a];
+                for (int b = 0; b < D; ++b) sa[a][b] -= vg * xij[b];
+              }
+            }
+          }
+        }
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) gv(a, b) = sv[a][b];
+        if (do_rho) {
+          V s;
+          M A;
+          for (int a = 0; a < D; ++a) {
+            s[a] = sr[a];
+            for (int b = 0; b < D; ++b) A(a, b) = sa[a][b];
+          }
+          grho.add_sums(s, A);
+        }
+      } else if (st.uniform_fluid(i)) {
         // The bulk (as in the force pass): every neighbour fluid of i's material, so no ghost
         // velocities and no per-pair phase or material tests; the same arithmetic.
         const Vec* __restrict X = p.x.data();

@@ -35,16 +35,20 @@ template <int D>
 RHEO_INLINE VecD<D> head(const Vec& v) { return v.template head<D>(); }
 template <int D>
 RHEO_INLINE MatD<D> corner(const Mat& m) { return m.template topLeftCorner<D, D>(); }
+// Element by element, each written once: a zero fill followed by a block copy made the compiler
+// store overlapping 16-byte halves and load them back across two stores (a failed store
+// forwarding, about 8 % of the 2D gradient pass's time, perf).
 template <int D>
 RHEO_INLINE Vec widen(const VecD<D>& v) {
-  Vec r = Vec::Zero();
-  r.template head<D>() = v;
+  Vec r;
+  for (int a = 0; a < 3; ++a) r[a] = a < D ? v[a] : 0.0;
   return r;
 }
 template <int D>
 RHEO_INLINE Mat widen(const MatD<D>& m) {
-  Mat r = Mat::Zero();
-  r.template topLeftCorner<D, D>() = m;
+  Mat r;
+  for (int b = 0; b < 3; ++b)
+    for (int a = 0; a < 3; ++a) r(a, b) = a < D && b < D ? m(a, b) : 0.0;
   return r;
 }
 
