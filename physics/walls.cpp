@@ -47,6 +47,11 @@ void Walls::pre_force(State& st) {
   for_each_owned(p, [&](std::size_t i) {
     if (p.phase[i] != Phase::solid) return;
     const Material& mi = st.materials[static_cast<std::size_t>(p.material[i])];
+    if (st.no_fluid_neighbour(i)) {  // what the sums below give without a fluid neighbour
+      p.P[i] = 0.0;
+      p.rho[i] = mi.rho0;
+      return;
+    }
     const Vec a_s = p.motion[i] == Motion::free
                         ? st.body_acceleration[static_cast<std::size_t>(p.material[i])]
                         : Vec::Zero();

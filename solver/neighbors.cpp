@@ -171,6 +171,7 @@ void NeighborList::build_candidates(const Particles& p, double cutoff) {
   }
   // One run per particle: the refilter reads the candidates as "pairs, then the rest".
   offset_ = cand_offset_;
+  fresh_ = true;
 }
 
 void NeighborList::compact(const Particles& p, double support) { compact(p, support, NoPairValues{}); }

@@ -84,6 +84,10 @@ class NeighborList {
   // Changes whenever the pairs may have (every build and refilter), for caches of list facts;
   // unique across lists (a process-wide counter), so a cache never mistakes one list for another.
   std::uint64_t version() const { return version_; }
+  // After a refilter of the same candidates: the version it refiltered (the pairs of particle i
+  // differ from that version's only where pairs_changed(i)); 0 after a build.
+  std::uint64_t refiltered_from() const { return refiltered_from_; }
+  bool pairs_changed(std::size_t i) const { return moved_[i] != 0; }
   std::size_t bytes() const {
     return (offset_.capacity() + cand_offset_.capacity() + next_offset_.capacity()) * sizeof(std::size_t) + moved_.capacity() +
            (cand_j_.capacity() + factor_.capacity()) * 4 + value_.capacity() * 8;
@@ -138,7 +142,8 @@ class NeighborList {
   std::vector<float> factor_;
   std::vector<double> value_;
   bool keep_values_ = false, values_ready_ = false;
-  std::uint64_t version_ = 0;
+  std::uint64_t version_ = 0, refiltered_from_ = 0;
+  bool fresh_ = false;  // candidates built, not refiltered yet
   static std::uint64_t next_version();
 };
 
@@ -227,6 +232,8 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
   }
   offset_.swap(next_offset_);
   values_ready_ = values;
+  refiltered_from_ = fresh_ ? 0 : version_;
+  fresh_ = false;
   version_ = next_version();
 }
 

@@ -50,15 +50,27 @@ struct State {
     if (marks_current()) return (marks_[i] & kSamePhase) != 0;
     return (scan(i) & kSamePhase) != 0;
   }
-  // Both answers for every owned particle, from one scan of the lists: the simulation marks them
+  // Whether no neighbour of i is fluid (a wall particle away from the fluid).
+  bool no_fluid_neighbour(std::size_t i) const {
+    if (marks_current()) return (marks_[i] & kNoFluid) != 0;
+    return (scan(i) & kNoFluid) != 0;
+  }
+  // The answers for every owned particle, from one scan of the lists: the simulation marks them
   // after every neighbour update, and they hold until the lists change (the list's version) or
   // a phase does (forget_neighbourhoods, called by the phase change). Until then each question
-  // scans i's list: the same answer, slower.
+  // scans i's list: the same answer, slower. After a refilter of the lists the marks were made
+  // for, only the particles whose pairs changed are scanned again (most keep theirs from one
+  // step to the next).
   void mark_neighbourhoods() {
+    const bool incremental =
+        marks_.size() == p.n_local && marks_version_ != 0 && marks_version_ == neighbors.refiltered_from();
     marks_.resize(p.n_local);
     const auto n = static_cast<std::ptrdiff_t>(p.n_local);
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) marks_[static_cast<std::size_t>(i)] = scan(static_cast<std::size_t>(i));
+    for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      if (!incremental || neighbors.pairs_changed(i)) marks_[i] = scan(i);
+    }
     marks_version_ = neighbors.version();
   }
   void forget_neighbourhoods() { marks_.clear(); }
@@ -70,18 +82,21 @@ struct State {
   }
 
  private:
-  static constexpr std::uint8_t kUniformFluid = 1, kSamePhase = 2;
+  static constexpr std::uint8_t kUniformFluid = 1, kSamePhase = 2, kNoFluid = 4;
   std::uint8_t scan(std::size_t i) const {
     const int m = p.material[i];
     const Phase ph = p.phase[i];
-    bool uniform = ph == Phase::fluid, same = true;
+    bool uniform = ph == Phase::fluid, same = true, no_fluid = true;
     const std::uint32_t* js = neighbors.js(i);
     for (std::size_t q = neighbors.begin(i); q < neighbors.end(i); ++q) {
       const std::uint32_t j = js[q];
+      const bool fluid_j = p.phase[j] == Phase::fluid;
       same &= p.phase[j] == ph;
-      uniform &= (p.phase[j] == Phase::fluid) & (p.material[j] == m);
+      uniform &= fluid_j & (p.material[j] == m);
+      no_fluid &= !fluid_j;
     }
-    return static_cast<std::uint8_t>((uniform ? kUniformFluid : 0) | (same ? kSamePhase : 0));
+    return static_cast<std::uint8_t>((uniform ? kUniformFluid : 0) | (same ? kSamePhase : 0) |
+                                     (no_fluid ? kNoFluid : 0));
   }
   bool marks_current() const { return marks_.size() == p.n_local && marks_version_ == neighbors.version(); }
   std::vector<std::uint8_t> marks_;

@@ -1,6 +1,8 @@
 // Heat and phase formulas and rules (MODEL.md section 8), without the solver where possible.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "physics/thermal.hpp"
 #include "tests/scenes.hpp"
 #include "tests/test_util.hpp"
@@ -66,6 +68,52 @@ TEST(Thermal, PhaseChangeForgetsTheNeighbourhoodMarks) {
   st.neighbors.build(st.p, 1.5);
   EXPECT_TRUE(st.uniform_fluid(1));
   EXPECT_TRUE(st.same_phase_neighbourhood(2));
+}
+
+// After a refilter the marks are scanned again only for particles whose pairs changed
+// (NeighborList::pairs_changed); over many refilters of a moving cloud of two fluids and a solid
+// they must stay those of a fresh scan, and must have changed along the way.
+TEST(Thermal, RefilteredMarksEqualAFreshScan) {
+  State st;
+  st.materials.resize(2);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 500; ++k) {
+    const double r = u(rng);
+    st.p.add(Vec(12.0 * u(rng), 10.0 * u(rng), 0), Vec::Zero(), 1.0, r < 0.1 ? 1 : 0,
+             r > 0.9 ? Phase::solid : Phase::fluid, Motion::free);
+  }
+  const double h = 1.2, cutoff = 2.2;
+  st.neighbors.build(st.p, cutoff, h);
+  st.mark_neighbourhoods();
+  std::normal_distribution<double> step(0.0, 0.04);
+  auto answers = [&] {
+    std::vector<int> a;
+    for (std::size_t i = 0; i < st.p.n_local; ++i)
+      a.push_back(st.uniform_fluid(i) + 2 * st.same_phase_neighbourhood(i) + 4 * st.no_fluid_neighbour(i));
+    return a;
+  };
+  const std::vector<int> first = answers();
+  std::size_t changed = 0;
+  for (int s = 0; s < 12; ++s) {
+    for (std::size_t i = 0; i < st.p.n_local; ++i)
+      for (int a = 0; a < 2; ++a) st.p.x[i][a] += step(rng);
+    st.neighbors.compact(st.p, h);
+    ASSERT_NE(st.neighbors.refiltered_from(), 0u);
+    st.mark_neighbourhoods();  // updated from the last refilter's marks
+    const std::vector<int> marked = answers();
+    State fresh = st;
+    fresh.forget_neighbourhoods();
+    std::vector<int> scanned;  // no marks: each answer scans i's list
+    for (std::size_t i = 0; i < fresh.p.n_local; ++i)
+      scanned.push_back(fresh.uniform_fluid(i) + 2 * fresh.same_phase_neighbourhood(i) +
+                        4 * fresh.no_fluid_neighbour(i));
+    ASSERT_EQ(marked, scanned) << "refilter " << s;
+    for (std::size_t i = 0; i < first.size(); ++i) changed += marked[i] != first[i];
+  }
+  EXPECT_GT(changed, 20u) << "the cloud must change some neighbourhoods";
+  st.neighbors.build(st.p, cutoff, h);
+  EXPECT_EQ(st.neighbors.refiltered_from(), 0u);  // after a build: nothing to update from
 }
 
 TEST(Thermal, PairConductivityMeans) {
