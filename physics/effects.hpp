@@ -17,6 +17,7 @@ struct SummationSettings {
 };
 class DensitySummation final : public Effect {
  public:
+  bool reads_fixed_solid_rows(bool) const override { return false; }  // fluid i, W computed
   explicit DensitySummation(SummationSettings s) : s_(s) {}
   std::string name() const override { return "summation"; }
   unsigned stages() const override { return kPreForce; }
@@ -47,6 +48,7 @@ class RKCorrection final : public Effect {
 // P of fluid particles from their density; each material's own law.
 class Pressure final : public Effect {
  public:
+  bool reads_fixed_solid_rows(bool) const override { return false; }  // no pair loop
   std::string name() const override { return "pressure"; }
   unsigned stages() const override { return kPreForce; }
   bool needs_neighbors() const override { return false; }
@@ -66,6 +68,7 @@ class Pressure final : public Effect {
 // RK kernels are exact for linear fields already.
 class Gradients final : public Effect {
  public:
+  bool reads_fixed_solid_rows(bool) const override { return false; }  // fluid i only
   Gradients(bool velocity, bool density, bool renormalise = false)
       : velocity_(velocity), density_(density), renormalise_(renormalise) {}
   std::string name() const override { return "gradients"; }
@@ -87,6 +90,7 @@ class Gradients final : public Effect {
 // ---- viscosity law -----------------------------------------------------------------------
 class Viscosity final : public Effect {
  public:
+  bool reads_fixed_solid_rows(bool) const override { return false; }  // no pair loop
   std::string name() const override { return "viscosity"; }
   unsigned stages() const override { return kPreForce; }
   bool needs_neighbors() const override { return false; }
@@ -110,6 +114,8 @@ class Walls final : public Effect {
     p.allocate(Field::density);
   }
   void pre_force(State& st) override;
+  // Its sums over a solid i's pairs take W from the list when the list keeps it, else compute it.
+  bool reads_fixed_solid_rows(bool values_kept) const override { return values_kept; }
 
   bool no_tension = true;
 };
@@ -142,6 +148,8 @@ class FluidForces final : public Effect {
     if (s_.density_gradient) p.allocate(Field::density_grad);
   }
   void force(State& st) override;
+  // Free i, or fluid i for the density gradient.
+  bool reads_fixed_solid_rows(bool) const override { return false; }
   const FluidForceSettings& settings() const { return s_; }
 
  private:
@@ -170,6 +178,7 @@ class Continuity final : public Effect {
   unsigned stages() const override { return kPreDrift; }
   void allocate(Particles& p) const override { p.allocate(Field::density); }
   void pre_drift(State& st) override;
+  bool reads_fixed_solid_rows(bool) const override { return false; }  // free fluid i only
 
  private:
   template <int D>

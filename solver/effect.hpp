@@ -34,6 +34,11 @@ class Effect {
   virtual std::string name() const = 0;
   virtual unsigned stages() const = 0;
   virtual bool needs_neighbors() const { return true; }
+  // Whether a pair loop of this effect reads the kernel values the neighbour list stores for the
+  // pairs of a fixed solid particle i (i's own slots; `values_kept`: the list keeps W as well as
+  // dW/dr / r). When no effect of a scene does, the list skips those rows' values (a tank's
+  // walls: a third of the dam break's pairs). The default is the safe answer.
+  virtual bool reads_fixed_solid_rows(bool /*values_kept*/) const { return true; }
 
   virtual void allocate(Particles&) const {}
   // Once, at setup, after the first neighbour build and before the first forces.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -106,6 +107,12 @@ class NeighborList {
   // build and compact without f discard them; a pass that finds none computes the kernel
   // itself (KernelGradient).
   void keep_kernel_values(bool on) { keep_values_ = on; }
+  bool keeps_kernel_values() const { return keep_values_; }
+  // Rows whose values no pass reads (Effect::reads_fixed_solid_rows): rows[i] = 1 for owned
+  // particle i in the current order, set again after every reorder; a refilter fills their
+  // slots with NaN instead of kernel values (so a pass that reads them anyway fails the health
+  // check instead of using stale numbers). Empty, or not of the owned count: every row.
+  void skip_values_of(std::vector<std::uint8_t> rows) { skip_rows_ = std::move(rows); }
   bool has_pair_values() const { return values_ready_; }
   bool has_kernel_values() const { return values_ready_ && keep_values_; }
   float kernel_factor(std::size_t k) const { return factor_[k]; }
@@ -141,6 +148,7 @@ class NeighborList {
   void compact_dim(const Particles& p, double support, F& f);
   std::vector<float> factor_;
   std::vector<double> value_;
+  std::vector<std::uint8_t> skip_rows_;
   bool keep_values_ = false, values_ready_ = false;
   std::uint64_t version_ = 0, refiltered_from_ = 0;
   bool fresh_ = false;  // candidates built, not refiltered yet
@@ -193,6 +201,7 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
     if (keep_values_) fit(value_, next_offset_[n]);
     else std::vector<double>().swap(value_);
   }
+  const bool skipping = values && skip_rows_.size() == n;
 #pragma omp parallel
   {
     std::vector<std::uint32_t> all, out;
@@ -222,12 +231,21 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
           kept += d2 < r2_max;
         }
         std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(m - kept), cand + kept);
-      } else if constexpr (values) {
-        r2.resize(kept);
-        for (std::size_t k = 0; k < kept; ++k) r2[k] = dist2(xi, cand[k]);
       }
-      if constexpr (values)
-        f(r2.data(), factor_.data() + next_offset_[i], keep_values_ ? value_.data() + next_offset_[i] : nullptr, kept);
+      if constexpr (values) {
+        float* fac = factor_.data() + next_offset_[i];
+        double* val = keep_values_ ? value_.data() + next_offset_[i] : nullptr;
+        if (skipping && skip_rows_[i]) {
+          std::fill(fac, fac + kept, std::numeric_limits<float>::quiet_NaN());
+          if (val) std::fill(val, val + kept, std::numeric_limits<double>::quiet_NaN());
+          continue;
+        }
+        if (!moved_[i]) {
+          r2.resize(kept);
+          for (std::size_t k = 0; k < kept; ++k) r2[k] = dist2(xi, cand[k]);
+        }
+        f(r2.data(), fac, val, kept);
+      }
     }
   }
   offset_.swap(next_offset_);

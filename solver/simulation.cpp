@@ -52,6 +52,8 @@ Simulation::Simulation(State state, std::vector<std::unique_ptr<Effect>> effects
     if (e->stages() & kPreForce) pre_force_.push_back(e.get());
     if (e->stages() & kForce) force_.push_back(e.get());
     needs_neighbors_ = needs_neighbors_ || e->needs_neighbors();
+    if (e->needs_neighbors() && e->reads_fixed_solid_rows(st_.neighbors.keeps_kernel_values()))
+      skip_fixed_solid_rows_ = false;
     density_in_kicks_ = density_in_kicks_ || (e->stages() & kDensityRate);
   }
   max_speed_ = numerics_.max_speed;
@@ -114,6 +116,15 @@ void Simulation::build_lists() {
   const double h = st_.kernel.support();
   const double cutoff = h + numerics_.neighbor_skin * h;
   st_.halo.build(st_.p, st_.domain, cutoff);
+  if (skip_fixed_solid_rows_) {
+    // Fixed particles never change phase (PhaseChange moves free ones only): the rows stay
+    // those of this order until the next reorder, which is followed by a build.
+    const Particles& p = st_.p;
+    std::vector<std::uint8_t> rows(p.n_local);
+    for (std::size_t i = 0; i < p.n_local; ++i)
+      rows[i] = p.phase[i] == Phase::solid && p.motion[i] == Motion::fixed;
+    st_.neighbors.skip_values_of(std::move(rows));
+  }
   st_.neighbors.build(st_.p, cutoff, h, kernel_factors());
 }
 

@@ -112,6 +112,7 @@ class Simulation {
   TimeSettings time_;
   NumericsSettings numerics_;
   bool needs_neighbors_ = false;
+  bool skip_fixed_solid_rows_ = true;  // no effect reads a fixed solid's pair values
   bool density_in_kicks_ = false;  // an effect declares kDensityRate
   int builds_ = 0;
   std::vector<Vec> x_at_build_;  // owned positions at the last neighbour build

@@ -163,6 +163,43 @@ TEST(Engine, ResultsDoNotDependOnThreadCount) {
   }
 }
 
+// The lists skip the kernel values of fixed solid particles' own pairs when no effect reads
+// them (Effect::reads_fixed_solid_rows): a dam break's tank rows hold NaN, its fluid rows the
+// kernel's values, and the results are those of a run that computes every row (the effects
+// that do read such rows, heat conduction in the ice cubes, keep them all).
+TEST(Engine, FixedSolidRowsWithoutReadersSkipTheirKernelValues) {
+  auto rows = [](const Scene& sc, std::size_t& nan_rows, std::size_t& value_rows) {
+    auto sim = make_simulation(sc);
+    sim->setup();
+    for (int s = 0; s < 5; ++s) sim->step();
+    const State& st = sim->state();
+    nan_rows = value_rows = 0;
+    for (std::size_t i = 0; i < st.p.n_local; ++i) {
+      if (st.neighbors.count(i) == 0) continue;
+      const bool wall = st.p.phase[i] == Phase::solid && st.p.motion[i] == Motion::fixed;
+      bool all_nan = true, all_finite = true;
+      for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+        const float f = st.neighbors.kernel_factor(q);
+        all_nan = all_nan && std::isnan(f);
+        all_finite = all_finite && std::isfinite(f);
+      }
+      if (wall) {
+        nan_rows += all_nan;
+      } else {
+        EXPECT_TRUE(all_finite) << "particle " << i;
+      }
+      value_rows += all_finite;
+    }
+    return sim;
+  };
+  std::size_t nan_rows = 0, value_rows = 0;
+  rows(load_scene(test::config("dam_break.yaml")), nan_rows, value_rows);
+  EXPECT_GT(nan_rows, 900u);  // the tank: about 1000 particles
+  EXPECT_GT(value_rows, 1900u);
+  rows(load_scene(test::config("ice_cubes.yaml")), nan_rows, value_rows);
+  EXPECT_EQ(nan_rows, 0u);
+}
+
 TEST(Engine, BlowUpIsCaughtWithStepParticleAndQuantity) {
   // dt 30 x the acoustic bound: the run must stop with a NumericalFailure, not NaN output.
   const Scene sc = load_scene(test::config("dam_break.yaml"), {"time.dt=3.0", "time.steps=200"});
