@@ -89,8 +89,10 @@ class NeighborList {
   // differ from that version's only where pairs_changed(i)); 0 after a build.
   std::uint64_t refiltered_from() const { return refiltered_from_; }
   bool pairs_changed(std::size_t i) const { return moved_[i] != 0; }
+  // Whether i and all its candidates are fixed particles (its pairs are not refiltered).
+  bool static_row(std::size_t i) const { return i < static_.size() && static_[i] != 0; }
   std::size_t bytes() const {
-    return (offset_.capacity() + cand_offset_.capacity() + next_offset_.capacity()) * sizeof(std::size_t) + moved_.capacity() +
+    return (offset_.capacity() + cand_offset_.capacity() + next_offset_.capacity()) * sizeof(std::size_t) + moved_.capacity() + static_.capacity() +
            (cand_j_.capacity() + factor_.capacity()) * 4 + value_.capacity() * 8;
   }
 
@@ -129,6 +131,10 @@ class NeighborList {
   std::vector<std::uint32_t> cand_j_;
   std::vector<std::size_t> next_offset_;  // the refilter's new offsets (it reads the old ones)
   std::vector<std::uint8_t> moved_;       // the refilter's scratch: i's pairs changed
+  // i and all its candidates are fixed particles (Motion::fixed, which never move): its pairs
+  // are those of the build's first refilter until the next build (a tank wall away from the
+  // fluid; the count pass skips it).
+  std::vector<std::uint8_t> static_;
   // Resizes to `size`, for contents that are written anew after it (the old ones are dropped),
   // growing the capacity by 5 % beyond it when it must grow (the pair count moves a little every
   // step; the default doubling would hold up to twice the memory). The old buffer is freed
@@ -177,6 +183,7 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
   };
   next_offset_.assign(n + 1, 0);
   moved_.assign(n, 0);
+  const bool use_static = !fresh_ && static_.size() == n;
   // Counts, and whether any candidate crossed the support since the last refilter (between
   // builds, most particles' pairs stay the same from one step to the next).
 #pragma omp parallel for schedule(static)
@@ -185,12 +192,21 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
     const Eigen::Matrix<double, D, 1> xi = p.x[i].template head<D>();
     const std::uint32_t* cand = cand_j_.data() + cand_offset_[i];
     const std::size_t m = cand_offset_[i + 1] - cand_offset_[i], first = offset_[i + 1] - offset_[i];
+    if (use_static && static_[i]) {  // fixed among fixed: the pairs of the build, at the same distances
+      next_offset_[i + 1] = first;
+      continue;
+    }
     std::size_t c = 0;
     bool moved = false;
-    for (std::size_t k = 0; k < m; ++k) {
+    for (std::size_t k = 0; k < first; ++k) {  // the pairs of the last refilter
       const bool inside = dist2(xi, cand[k]) < r2_max;
       c += inside;
-      moved |= inside != (k < first);
+      moved |= !inside;
+    }
+    for (std::size_t k = first; k < m; ++k) {  // the other candidates
+      const bool inside = dist2(xi, cand[k]) < r2_max;
+      c += inside;
+      moved |= inside;
     }
     next_offset_[i + 1] = c;
     moved_[i] = moved;
@@ -250,6 +266,17 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
   }
   offset_.swap(next_offset_);
   values_ready_ = values;
+  if (fresh_) {
+    static_.assign(n, 0);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      bool fixed = p.motion[i] == Motion::fixed;
+      for (std::size_t k = cand_offset_[i]; fixed && k < cand_offset_[i + 1]; ++k)
+        fixed = p.motion[cand_j_[k]] == Motion::fixed;
+      static_[i] = fixed;
+    }
+  }
   refiltered_from_ = fresh_ ? 0 : version_;
   fresh_ = false;
   version_ = next_version();

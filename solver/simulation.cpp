@@ -339,17 +339,26 @@ void Simulation::check_health() const {
   // thread count).
   const auto n = static_cast<std::ptrdiff_t>(p.n_local);
   std::ptrdiff_t first_bad = n;
-  const bool density = !p.rho.empty();
+  const bool density = !p.rho.empty(), energy = !p.e.empty();
+  // The bounds of the box, open along periodic axes; the tests below are combined without
+  // branches (x - x is 0 for a finite x and NaN otherwise), the same verdict as the wording loop.
+  Vec lo = Vec::Constant(-std::numeric_limits<double>::infinity()), hi = -lo;
+  for (int a = 0; a < d.dim; ++a)
+    if (!d.periodic(a)) {
+      lo[a] = d.lo[a];
+      hi[a] = d.hi[a];
+    }
 #pragma omp parallel for schedule(static) reduction(min : first_bad)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    bool bad = !p.x[i].allFinite() || !p.v[i].allFinite() || !p.a[i].allFinite() ||
-               (!p.e.empty() && !std::isfinite(p.e[i])) || !(p.v[i].norm() <= max_speed_);
-    for (int a = 0; a < d.dim; ++a)
-      bad = bad || (!d.periodic(a) && (p.x[i][a] < d.lo[a] || p.x[i][a] > d.hi[a]));
-    if (density && p.phase[i] == Phase::fluid) {
+    const Vec& x = p.x[i];
+    double zero = (x - x).sum() + (p.v[i] - p.v[i]).sum() + (p.a[i] - p.a[i]).sum();
+    if (energy) zero += p.e[i] - p.e[i];
+    bool bad = !(zero == 0.0) | !(p.v[i].norm() <= max_speed_);
+    for (int a = 0; a < 3; ++a) bad |= (x[a] < lo[a]) | (x[a] > hi[a]);
+    if (density) {
       const double ratio = p.rho[i] / st_.rho0(i);
-      bad = bad || !(ratio >= numerics_.density_low && ratio <= numerics_.density_high);
+      bad |= (p.phase[i] == Phase::fluid) & !((ratio >= numerics_.density_low) & (ratio <= numerics_.density_high));
     }
     if (bad) first_bad = std::min(first_bad, ii);
   }

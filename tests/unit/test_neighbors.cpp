@@ -97,7 +97,9 @@ TEST(NeighborList, RefiltersInPlaceKeepAscendingHistoryFreeOrder) {
     for (int k = 0; k < (dim == 2 ? 400 : 900); ++k) {
       Vec x = Vec::Zero();
       for (int a = 0; a < dim; ++a) x[a] = u(rng) * d.hi[a];
-      p.add(x, Vec::Zero(), 1.0, 0, Phase::fluid, Motion::free);
+      // A fixed slab at x < 4: rows deep in it are static (not refiltered), the others see
+      // free particles come and go.
+      p.add(x, Vec::Zero(), 1.0, 0, Phase::fluid, x[0] < 4.0 ? Motion::fixed : Motion::free);
     }
     const double h = 1.5, cutoff = 2.5;  // skin 1: no particle moves half of it below
     const Particles at_build = p;
@@ -107,12 +109,19 @@ TEST(NeighborList, RefiltersInPlaceKeepAscendingHistoryFreeOrder) {
     std::size_t crossings = 0;
     for (int s = 0; s < 12; ++s) {
       for (std::size_t i = 0; i < p.n_local; ++i)
-        for (int a = 0; a < dim; ++a) p.x[i][a] += step(rng);
+        for (int a = 0; a < dim; ++a)
+          if (p.motion[i] == Motion::free) p.x[i][a] += step(rng);
       const std::size_t before = moving.pairs();
       moving.compact(p, h);
       crossings += before != moving.pairs();
     }
     ASSERT_GT(crossings, 6u) << "the cloud must move pairs across the support";
+    std::size_t static_rows = 0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      static_rows += moving.static_row(i);
+      if (moving.static_row(i)) EXPECT_EQ(p.motion[i], Motion::fixed);
+    }
+    EXPECT_GT(static_rows, p.n_local / 40) << "some rows must be static";
     NeighborList fresh;
     fresh.build(at_build, cutoff, h);
     fresh.compact(p, h);
