@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "solver/dim.hpp"
+
 namespace rheo {
 
 void Domain::wrap(Vec& x) const {
@@ -107,7 +109,7 @@ void NeighborList::build(const Particles& p, double cutoff, double support) {
 void NeighborList::build_candidates(const Particles& p, double cutoff) {
   const int dim = p.dim;
   const CellGrid g = make_grid(p, cutoff);
-  const std::size_t n_all = p.size(), n = p.n_local;
+  const std::size_t n_all = p.size();
   const std::int64_t n_cells = g.n[0] * g.n[1] * g.n[2];
 
   // Counting sort of all particles (owned and halo) into cells.
@@ -127,10 +129,22 @@ void NeighborList::build_candidates(const Particles& p, double cutoff) {
 
   const double rc2 = cutoff * cutoff;
   const int reach_z = dim == 3 ? 1 : 0;
+  dispatch_dim(dim, [&](auto d) { fill_candidates<decltype(d)::value>(p, g, start, sorted, rc2, reach_z); });
+  // One run per particle: the refilter reads the candidates as "pairs, then the rest".
+  offset_ = cand_offset_;
+  fresh_ = true;
+}
+
+template <int D, class Grid>
+void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std::vector<std::size_t>& start,
+                                   const std::vector<std::uint32_t>& sorted, double rc2, int reach_z) {
+  const std::size_t n = p.n_local;
+  // emit(j, inside) for every particle j != i of the 3^D cells around i; `inside`: within the
+  // cutoff (the distance in D components: in 2D the z differences are exact zeros).
   auto visit = [&](std::size_t i, auto&& emit) {
-    const Vec& xi = p.x[i];
+    const VecD<D> xi = head<D>(p.x[i]);
     std::int64_t ci[3] = {0, 0, 0};
-    for (int a = 0; a < dim; ++a)
+    for (int a = 0; a < D; ++a)
       ci[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>((xi[a] - g.lo[a]) * g.inv), 0,
                                        g.n[a] - 1);
     for (int dz = -reach_z; dz <= reach_z; ++dz) {
@@ -145,8 +159,7 @@ void NeighborList::build_candidates(const Particles& p, double cutoff) {
           const auto c = static_cast<std::size_t>((cz * g.n[1] + cy) * g.n[0] + cx);
           for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
             const std::uint32_t j = sorted[k];
-            if (j == i) continue;
-            if ((p.x[j] - xi).squaredNorm() < rc2) emit(j);
+            emit(j, (j != i) & ((head<D>(p.x[j]) - xi).squaredNorm() < rc2));
           }
         }
       }
@@ -157,21 +170,30 @@ void NeighborList::build_candidates(const Particles& p, double cutoff) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t c = 0;
-    visit(i, [&](std::uint32_t) { ++c; });
+    visit(i, [&](std::uint32_t, bool inside) { c += inside; });
     cand_offset_[i + 1] = c;
   }
   std::partial_sum(cand_offset_.begin(), cand_offset_.end(), cand_offset_.begin());
   fit(cand_j_, cand_offset_[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = cand_offset_[i];
-    visit(i, [&](std::uint32_t j) { cand_j_[k++] = j; });
-    // Ascending j (owned particles are cell-ordered, so this mostly moves the halo images).
-    std::sort(cand_j_.begin() + static_cast<std::ptrdiff_t>(cand_offset_[i]), cand_j_.begin() + static_cast<std::ptrdiff_t>(k));
+#pragma omp parallel
+  {
+    std::vector<std::uint32_t> buf;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      // Without a branch on the distance (taken about every other time): every particle is
+      // written to the next slot, which advances only for a candidate; one slot to spare.
+      buf.resize(cand_offset_[i + 1] - cand_offset_[i] + 1);
+      std::size_t c = 0;
+      visit(i, [&](std::uint32_t j, bool inside) {
+        buf[c] = j;
+        c += inside;
+      });
+      // Ascending j (owned particles are cell-ordered, so this mostly moves the halo images).
+      std::sort(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(c));
+      std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(c),
+                cand_j_.begin() + static_cast<std::ptrdiff_t>(cand_offset_[i]));
+    }
   }
-  // One run per particle: the refilter reads the candidates as "pairs, then the rest".
-  offset_ = cand_offset_;
-  fresh_ = true;
 }
 
 void NeighborList::compact(const Particles& p, double support) { compact(p, support, NoPairValues{}); }

@@ -150,6 +150,9 @@ class NeighborList {
     v.resize(size);
   }
   void build_candidates(const Particles& p, double cutoff);
+  template <int D, class Grid>
+  void fill_candidates(const Particles& p, const Grid& g, const std::vector<std::size_t>& start,
+                       const std::vector<std::uint32_t>& sorted, double rc2, int reach_z);
   template <int D, class F>
   void compact_dim(const Particles& p, double support, F& f);
   std::vector<float> factor_;

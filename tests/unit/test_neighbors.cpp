@@ -119,7 +119,9 @@ TEST(NeighborList, RefiltersInPlaceKeepAscendingHistoryFreeOrder) {
     std::size_t static_rows = 0;
     for (std::size_t i = 0; i < p.n_local; ++i) {
       static_rows += moving.static_row(i);
-      if (moving.static_row(i)) EXPECT_EQ(p.motion[i], Motion::fixed);
+      if (moving.static_row(i)) {
+        EXPECT_EQ(p.motion[i], Motion::fixed);
+      }
     }
     EXPECT_GT(static_rows, p.n_local / 40) << "some rows must be static";
     NeighborList fresh;
