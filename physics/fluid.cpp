@@ -203,7 +203,8 @@ void Viscosity::pre_force(State& st) {
   const bool have_grad = !p.grad_v.empty();
   for_each_owned(p, [&](std::size_t i) {
     const ViscosityLaw& law = st.materials[static_cast<std::size_t>(p.material[i])].viscosity;
-    const double gd = have_grad ? formula::shear_rate(p.grad_v[i]) : 0.0;
+    // A constant law ignores the shear rate (grad v is there for the artificial viscosity).
+    const double gd = have_grad && law.type != ViscosityType::constant ? formula::shear_rate(p.grad_v[i]) : 0.0;
     p.eta[i] = law.viscosity(gd);
   });
 }
@@ -262,61 +263,94 @@ void FluidForces::force(State& st) {
     const bool plain_i = grad.plain(i);
     const MatD<D> gv_i = av && s_.av_reconstruct ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
     double F[D] = {};  // the force, in named scalars (an Eigen vector here stayed in memory: a store and load per pair)
-    if (!grad_i && !continuity && st.uniform_fluid(i)) {
-      // The bulk: every neighbour fluid of i's material. What the general loop below tests pair
-      // by pair is decided (fluid_j; mj = mi, so 0.5 (c_i + c_j) = c_i exactly), and the arrays
-      // are raw pointers in registers: the same arithmetic in the same order, so the same bits.
-      const double c_i = mi.c, zeta = s_.av_coefficient;
-      const double eta_i = viscous ? p.eta[i] : 0.0, rho_av_i = av ? p.rho[i] : 0.0;
-      const double P_i = pressure ? p.P[i] : 0.0;
-      const bool recon = av && s_.av_reconstruct;
-      const Vec* __restrict X = p.x.data();
-      const Vec* __restrict Vel = p.v.data();
-      const double* __restrict Pj = pressure ? p.P.data() : nullptr;
-      const double* __restrict Rho = av ? p.rho.data() : nullptr;
-      const double* __restrict Eta = viscous ? p.eta.data() : nullptr;
-      const Mat* __restrict Gv = recon ? p.grad_v.data() : nullptr;
-      const double* __restrict Vol = vol.data();
-      const std::uint32_t* __restrict Jq = st.neighbors.js(i);
-      const bool stored = plain_i && st.neighbors.has_pair_values();
-      const float* __restrict Fac = stored ? st.neighbors.kernel_factors() : nullptr;
-      const std::size_t q0 = st.neighbors.begin(i), q1 = st.neighbors.end(i);
-      auto pair = [&](std::size_t q, const V& xij, double r2, const V& g, double xg_r2) {
-        const std::uint32_t j = Jq[q];
-        const double Vj = Vol[j];
-        const V v_j = head<D>(Vel[j]);
-        if (pressure) {
-          double Psum = P_i + Pj[j];
-          if (av) {
-            V u = v_i - v_j;
-            if (recon) u -= 0.5 * (gv_i + corner<D>(Gv[j])) * xij;
-            Psum += formula::artificial_viscosity_q<V>(u, xij, r2, hh, c_i, zeta) * (rho_av_i + Rho[j]);
+    if (free_i && !continuity && st.uniform_fluid(i)) {
+      // Compiled twice, with and without the density gradient (a test per pair and its registers
+      // cost the plain bulk 7 % more instructions).
+      auto bulk = [&](auto with_grad) RHEO_INLINE_LAMBDA {
+        constexpr bool G = decltype(with_grad)::value;
+        // The bulk: every neighbour fluid of i's material. What the general loop below tests pair
+        // by pair is decided (fluid_j; mj = mi, so 0.5 (c_i + c_j) = c_i exactly), and the arrays
+        // are raw pointers in registers: the same arithmetic in the same order, so the same bits.
+        // grad rho (grad_i) is DensityGradientSum::add_same_material's sums, kept in scalars.
+        DensityGradientSum<D> grho(st, i, renorm);
+        const double* __restrict RhoG = grad_i ? p.rho.data() : nullptr;
+        const double rho_g_i = grad_i ? grho.rho_i() : 0.0;
+        const bool ren = grad_i && grho.renormalised();
+        double sr[D] = {}, sa[D][D] = {};
+        const double c_i = mi.c, zeta = s_.av_coefficient;
+        const double eta_i = viscous ? p.eta[i] : 0.0, rho_av_i = av ? p.rho[i] : 0.0;
+        const double P_i = pressure ? p.P[i] : 0.0;
+        const bool recon = av && s_.av_reconstruct;
+        const Vec* __restrict X = p.x.data();
+        const Vec* __restrict Vel = p.v.data();
+        const double* __restrict Pj = pressure ? p.P.data() : nullptr;
+        const double* __restrict Rho = av ? p.rho.data() : nullptr;
+        const double* __restrict Eta = viscous ? p.eta.data() : nullptr;
+        const Mat* __restrict Gv = recon ? p.grad_v.data() : nullptr;
+        const double* __restrict Vol = vol.data();
+        const std::uint32_t* __restrict Jq = st.neighbors.js(i);
+        const bool stored = plain_i && st.neighbors.has_pair_values();
+        const float* __restrict Fac = stored ? st.neighbors.kernel_factors() : nullptr;
+        const std::size_t q0 = st.neighbors.begin(i), q1 = st.neighbors.end(i);
+        auto pair = [&](std::size_t q, const V& xij, double r2, const V& g, double xg_r2) RHEO_INLINE_LAMBDA {
+          const std::uint32_t j = Jq[q];
+          const double Vj = Vol[j];
+          const V v_j = head<D>(Vel[j]);
+          if constexpr (G) {
+            const double s = Vj * (RhoG[j] - rho_g_i);
+            for (int a = 0; a < D; ++a) sr[a] += s * g[a];
+            if (ren) {
+              for (int a = 0; a < D; ++a) {
+                const double vg = Vj * g[a];
+                for (int b = 0; b < D; ++b) sa[a][b] -= vg * xij[b];
+              }
+            }
           }
-          const double cp = Vi * Vj * Psum;
-          for (int a = 0; a < D; ++a) F[a] -= cp * g[a];
+          if (pressure) {
+            double Psum = P_i + Pj[j];
+            if (av) {
+              V u = v_i - v_j;
+              if (recon) u -= 0.5 * (gv_i + corner<D>(Gv[j])) * xij;
+              Psum += formula::artificial_viscosity_q<V>(u, xij, r2, hh, c_i, zeta) * (rho_av_i + Rho[j]);
+            }
+            const double cp = Vi * Vj * Psum;
+            for (int a = 0; a < D; ++a) F[a] -= cp * g[a];
+          }
+          if (viscous) {
+            const double eta = 0.5 * (eta_i + Eta[j]);
+            const double cv = formula::morris_factor(eta, Vi, Vj, xg_r2);
+            for (int a = 0; a < D; ++a) F[a] += cv * (v_i[a] - v_j[a]);
+          }
+        };
+        if (stored) {
+          for (std::size_t q = q0; q < q1; ++q) {
+            const V xij = xi - head<D>(X[Jq[q]]);
+            const double r2 = xij.squaredNorm();
+            const double f = Fac[q];
+            pair(q, xij, r2, f * xij, f);
+          }
+        } else {
+          for (std::size_t q = q0; q < q1; ++q) {
+            const V xij = xi - head<D>(X[Jq[q]]);
+            const double r2 = xij.squaredNorm();
+            const V g = grad.template at_slot<D>(i, q, xij, r2);
+            pair(q, xij, r2, g, plain_i ? grad.factor(q, r2) : xij.dot(g) / r2);
+          }
         }
-        if (viscous) {
-          const double eta = 0.5 * (eta_i + Eta[j]);
-          const double cv = formula::morris_factor(eta, Vi, Vj, xg_r2);
-          for (int a = 0; a < D; ++a) F[a] += cv * (v_i[a] - v_j[a]);
+        if constexpr (G) {
+          V s;
+          MatD<D> A;
+          for (int a = 0; a < D; ++a) {
+            s[a] = sr[a];
+            for (int b = 0; b < D; ++b) A(a, b) = sa[a][b];
+          }
+          grho.add_sums(s, A);
+          p.grad_rho[i] = widen<D>(grho.value());
         }
+        for (int a = 0; a < D; ++a) p.a[i][a] += F[a] / p.m[i];
       };
-      if (stored) {
-        for (std::size_t q = q0; q < q1; ++q) {
-          const V xij = xi - head<D>(X[Jq[q]]);
-          const double r2 = xij.squaredNorm();
-          const double f = Fac[q];
-          pair(q, xij, r2, f * xij, f);
-        }
-      } else {
-        for (std::size_t q = q0; q < q1; ++q) {
-          const V xij = xi - head<D>(X[Jq[q]]);
-          const double r2 = xij.squaredNorm();
-          const V g = grad.template at_slot<D>(i, q, xij, r2);
-          pair(q, xij, r2, g, plain_i ? grad.factor(q, r2) : xij.dot(g) / r2);
-        }
-      }
-      for (int a = 0; a < D; ++a) p.a[i][a] += F[a] / p.m[i];
+      if (grad_i) bulk(std::true_type{});
+      else bulk(std::false_type{});
       return;
     }
     ContinuityRate<D> rate(st, grad, i, s_.diffusion, continuity && antuono);

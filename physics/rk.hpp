@@ -88,6 +88,11 @@ class KernelGradient {
   Vec plain(const Vec& xij, double r) const { return (k_.dWdr(r) / r) * xij; }
 
  private:
+  // (rk_basis fills H[0 .. nb-1]; inlined into a large pair loop, GCC no longer sees it.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
   // The corrected gradient from the plain factor f = dW/dr / r (RK0 only) and w = W.
   template <int D>
   RHEO_INLINE VecD<D> corrected(std::size_t i, const VecD<D>& xij, double f, double w) const {
@@ -110,6 +115,9 @@ class KernelGradient {
     }
     return g;
   }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
   const Kernel& k_;
   int order_;

@@ -10,10 +10,15 @@
 
 // Forces inlining of the small per-pair accessors into the pair loops (GCC's heuristics gave
 // up on them in the larger loops, a call per pair).
+// RHEO_INLINE_LAMBDA goes after a lambda's parameter list, for a per-pair lambda called from
+// more than one loop (GCC outlined the bulk force pair once the density gradient joined it:
+// 25 % more instructions in that pass).
 #if defined(__GNUC__)
 #define RHEO_INLINE inline __attribute__((always_inline))
+#define RHEO_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define RHEO_INLINE inline
+#define RHEO_INLINE_LAMBDA
 #endif
 
 namespace rheo {

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "io/scene.hpp"
+#include "physics/effects.hpp"
 #include "tests/test_util.hpp"
 
 namespace rheo {
@@ -277,6 +278,43 @@ time: {dt: 0.002, steps: 200}
   EXPECT_NEAR(free_slip, 1.0, 1e-5);
   EXPECT_LT(friction, 0.99) << "free slip " << free_slip;
   EXPECT_GT(friction, 0.5);
+}
+
+// Where grad rho is the only gradient (leapfrog continuity with the Antuono diffusion, no grad
+// v), the force pass sums it, in its bulk loop too: the same numbers as the gradient pass.
+TEST(Engine, ForcePassDensityGradientEqualsTheGradientPass) {
+  const char* text = R"yaml(dimension: 2
+domain: {lo: [0, 0], hi: [16, 16], boundary: [periodic, periodic]}
+kernel: {type: quintic, support_radius: 3.0}
+materials:
+  fluid: {density: 1.0, sound_speed: 1.0, viscosity: 0.05, eos: {type: linear, background_pressure: 0.02}}
+bodies:
+  - material: fluid
+    shape: {type: box, lo: [0, 0], hi: [16, 16]}
+    lattice: {type: square, spacing: 1.0, offset: 0.5, jitter: 0.1, seed: 2}
+    velocity: {expression: ["0.05 * sin(2*pi*y/16) + 0.01", "0.04 * cos(2*pi*x/16)"]}
+effects:
+  continuity: {diffusion: 0.1, form: antuono}
+  pressure: {}
+  viscosity: {}
+  artificial_viscosity: {coefficient: 0.5, reconstruct: false}
+time: {dt: 0.1, steps: 20}
+)yaml";
+  auto sim = make_simulation(load_scene_text(text, "grad_rho.yaml"));
+  sim->setup();
+  while (!sim->finished()) sim->step();
+  const State& st = sim->state();
+  ASSERT_FALSE(st.p.grad_rho.empty());
+  for (std::size_t i = 0; i < st.p.n_local; ++i) ASSERT_TRUE(st.uniform_fluid(i));  // all bulk
+  State again = st;
+  Gradients(false, true, true).compute(again);
+  double scale = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < st.p.n_local; ++i) {
+    scale = std::max(scale, st.p.grad_rho[i].norm());
+    worst = std::max(worst, (st.p.grad_rho[i] - again.p.grad_rho[i]).norm());
+  }
+  EXPECT_GT(scale, 1e-6);  // the density is not uniform
+  EXPECT_LE(worst, 1e-14 * scale);
 }
 
 }  // namespace
