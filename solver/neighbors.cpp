@@ -108,6 +108,8 @@ void NeighborList::build(const Particles& p, double cutoff, double support) {
 
 void NeighborList::build_candidates(const Particles& p, double cutoff) {
   const int dim = p.dim;
+  // (Cells of half the cutoff, a 5 x 5 stencil, test 30 % fewer pairs in 2D but took longer on
+  // the PySPH dam break: more cells to walk, and the candidates no longer come out in order.)
   const CellGrid g = make_grid(p, cutoff);
   const std::size_t n_all = p.size();
   const std::int64_t n_cells = g.n[0] * g.n[1] * g.n[2];
@@ -188,8 +190,10 @@ void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std:
         buf[c] = j;
         c += inside;
       });
-      // Ascending j (owned particles are cell-ordered, so this mostly moves the halo images).
-      std::sort(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(c));
+      // Ascending j. Right after a reorder the cells come out in ascending order already
+      // (owned particles cell-ordered, cells visited in ascending index), except with halo images.
+      const auto last = buf.begin() + static_cast<std::ptrdiff_t>(c);
+      if (!std::is_sorted(buf.begin(), last)) std::sort(buf.begin(), last);
       std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(c),
                 cand_j_.begin() + static_cast<std::ptrdiff_t>(cand_offset_[i]));
     }
