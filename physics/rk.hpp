@@ -19,7 +19,7 @@ namespace rheo {
 // Fills H with the basis (1, xi, xi xi^T upper triangle) of the given order at the scaled offset
 // xi and returns its size: 1, 1+D, 1+D+D(D+1)/2.
 template <int D>
-int rk_basis(int order, const VecD<D>& xi, double* H) {
+RHEO_INLINE int rk_basis(int order, const VecD<D>& xi, double* H) {
   H[0] = 1.0;
   if (order < 1) return 1;
   for (int a = 0; a < D; ++a) H[1 + a] = xi[a];
