@@ -276,7 +276,7 @@ void FluidForces::force(State& st) {
         const double* __restrict RhoG = grad_i ? p.rho.data() : nullptr;
         const double rho_g_i = grad_i ? grho.rho_i() : 0.0;
         const bool ren = grad_i && grho.renormalised();
-        double sr[D] = {}, sa[D][D] = {};
+        DensityGradientScalars<D> sr;
         const double c_i = mi.c, zeta = s_.av_coefficient;
         const double eta_i = viscous ? p.eta[i] : 0.0, rho_av_i = av ? p.rho[i] : 0.0;
         const double P_i = pressure ? p.P[i] : 0.0;
@@ -296,16 +296,7 @@ void FluidForces::force(State& st) {
           const std::uint32_t j = Jq[q];
           const double Vj = Vol[j];
           const V v_j = head<D>(Vel[j]);
-          if constexpr (G) {
-            const double s = Vj * (RhoG[j] - rho_g_i);
-            for (int a = 0; a < D; ++a) sr[a] += s * g[a];
-            if (ren) {
-              for (int a = 0; a < D; ++a) {
-                const double vg = Vj * g[a];
-                for (int b = 0; b < D; ++b) sa[a][b] -= vg * xij[b];
-              }
-            }
-          }
+          if constexpr (G) sr.add(Vj, RhoG[j] - rho_g_i, g, xij, ren);
           if (pressure) {
             double Psum = P_i + Pj[j];
             if (av) {
@@ -338,13 +329,7 @@ void FluidForces::force(State& st) {
           }
         }
         if constexpr (G) {
-          V s;
-          MatD<D> A;
-          for (int a = 0; a < D; ++a) {
-            s[a] = sr[a];
-            for (int b = 0; b < D; ++b) A(a, b) = sa[a][b];
-          }
-          grho.add_sums(s, A);
+          sr.add_to(grho);
           p.grad_rho[i] = widen<D>(grho.value());
         }
         for (int a = 0; a < D; ++a) p.a[i][a] += F[a] / p.m[i];

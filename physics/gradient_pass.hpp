@@ -74,6 +74,35 @@ class DensityGradientSum {
   MatD<D> A_ = MatD<D>::Zero();
 };
 
+// DensityGradientSum::add_same_material's sums in named scalars, for the bulk loops of the
+// gradient and force passes (as Eigen accumulators they stayed in memory, a store and a load per
+// pair and term): the same products in the same order, so the same bits.
+template <int D>
+struct DensityGradientScalars {
+  double r[D] = {}, A[D][D] = {};
+  // Pair with V_j, rho_j - rho_i, grad W (g[a]) and x_ij; A only when renormalising.
+  template <class G>
+  RHEO_INLINE void add(double Vj, double drho, const G& g, const VecD<D>& xij, bool renormalise) {
+    const double s = Vj * drho;
+    for (int a = 0; a < D; ++a) r[a] += s * g[a];
+    if (renormalise) {
+      for (int a = 0; a < D; ++a) {
+        const double vg = Vj * g[a];
+        for (int b = 0; b < D; ++b) A[a][b] -= vg * xij[b];
+      }
+    }
+  }
+  void add_to(DensityGradientSum<D>& sum) const {
+    VecD<D> rv;
+    MatD<D> Am;
+    for (int a = 0; a < D; ++a) {
+      rv[a] = r[a];
+      for (int b = 0; b < D; ++b) Am(a, b) = A[a][b];
+    }
+    sum.add_sums(rv, Am);
+  }
+};
+
 template <int D, class Hook>
 void Gradients::compute(State& st, Hook& hook) const {
   using V = VecD<D>;
@@ -107,7 +136,8 @@ void Gradients::compute(State& st, Hook& hook) const {
         const std::uint32_t* __restrict Jq = st.neighbors.js(i);
         const bool ren = do_rho && grho.renormalised();
         const double rho_i = grho.rho_i();
-        double sv[D][D] = {}, sr[D] = {}, sa[D][D] = {};
+        double sv[D][D] = {};
+        DensityGradientScalars<D> sr;
         for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
           const std::uint32_t j = Jq[q];
           const V xij = xi - head<D>(X[j]);
@@ -122,28 +152,11 @@ void Gradients::compute(State& st, Hook& hook) const {
               for (int b = 0; b < D; ++b) sv[a][b] += d * g[b];
             }
           }
-          if (do_rho) {
-            const double s = Vj * (Rho[j] - rho_i);
-            for (int a = 0; a < D; ++a) sr[a] += s * g[a];
-            if (ren) {
-              for (int a = 0; a < D; ++a) {
-                const double vg = Vj * g[a];
-                for (int b = 0; b < D; ++b) sa[a][b] -= vg * xij[b];
-              }
-            }
-          }
+          if (do_rho) sr.add(Vj, Rho[j] - rho_i, g, xij, ren);
         }
         for (int a = 0; a < D; ++a)
           for (int b = 0; b < D; ++b) gv(a, b) = sv[a][b];
-        if (do_rho) {
-          V s;
-          M A;
-          for (int a = 0; a < D; ++a) {
-            s[a] = sr[a];
-            for (int b = 0; b < D; ++b) A(a, b) = sa[a][b];
-          }
-          grho.add_sums(s, A);
-        }
+        if (do_rho) sr.add_to(grho);
       } else if (st.uniform_fluid(i)) {
         // The bulk (as in the force pass): every neighbour fluid of i's material, so no ghost
         // velocities and no per-pair phase or material tests; the same arithmetic.

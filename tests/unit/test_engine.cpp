@@ -283,24 +283,9 @@ time: {dt: 0.002, steps: 200}
 // Where grad rho is the only gradient (leapfrog continuity with the Antuono diffusion, no grad
 // v), the force pass sums it, in its bulk loop too: the same numbers as the gradient pass.
 TEST(Engine, ForcePassDensityGradientEqualsTheGradientPass) {
-  const char* text = R"yaml(dimension: 2
-domain: {lo: [0, 0], hi: [16, 16], boundary: [periodic, periodic]}
-kernel: {type: quintic, support_radius: 3.0}
-materials:
-  fluid: {density: 1.0, sound_speed: 1.0, viscosity: 0.05, eos: {type: linear, background_pressure: 0.02}}
-bodies:
-  - material: fluid
-    shape: {type: box, lo: [0, 0], hi: [16, 16]}
-    lattice: {type: square, spacing: 1.0, offset: 0.5, jitter: 0.1, seed: 2}
-    velocity: {expression: ["0.05 * sin(2*pi*y/16) + 0.01", "0.04 * cos(2*pi*x/16)"]}
-effects:
-  continuity: {diffusion: 0.1, form: antuono}
-  pressure: {}
-  viscosity: {}
-  artificial_viscosity: {coefficient: 0.5, reconstruct: false}
-time: {dt: 0.1, steps: 20}
-)yaml";
-  auto sim = make_simulation(load_scene_text(text, "grad_rho.yaml"));
+  auto sim = make_simulation(load_scene_text(
+      kPeriodic, "periodic.yaml",
+      {"effects.continuity.form=antuono", "effects.artificial_viscosity.reconstruct=false", "time.steps=20"}));
   sim->setup();
   while (!sim->finished()) sim->step();
   const State& st = sim->state();
