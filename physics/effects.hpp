@@ -48,7 +48,6 @@ class RKCorrection final : public Effect {
 // P of fluid particles from their density; each material's own law.
 class Pressure final : public Effect {
  public:
-  bool reads_fixed_solid_rows(bool) const override { return false; }  // no pair loop
   std::string name() const override { return "pressure"; }
   unsigned stages() const override { return kPreForce; }
   bool needs_neighbors() const override { return false; }
@@ -90,7 +89,6 @@ class Gradients final : public Effect {
 // ---- viscosity law -----------------------------------------------------------------------
 class Viscosity final : public Effect {
  public:
-  bool reads_fixed_solid_rows(bool) const override { return false; }  // no pair loop
   std::string name() const override { return "viscosity"; }
   unsigned stages() const override { return kPreForce; }
   bool needs_neighbors() const override { return false; }

@@ -273,9 +273,9 @@ void FluidForces::force(State& st) {
         // are raw pointers in registers: the same arithmetic in the same order, so the same bits.
         // grad rho (grad_i) is DensityGradientSum::add_same_material's sums, kept in scalars.
         DensityGradientSum<D> grho(st, i, renorm);
-        const double* __restrict RhoG = grad_i ? p.rho.data() : nullptr;
-        const double rho_g_i = grad_i ? grho.rho_i() : 0.0;
-        const bool ren = grad_i && grho.renormalised();
+        const double* __restrict RhoG = G ? p.rho.data() : nullptr;
+        const double rho_g_i = grho.rho_i();
+        [[maybe_unused]] const bool ren = G && grho.renormalised();
         DensityGradientScalars<D> sr;
         const double c_i = mi.c, zeta = s_.av_coefficient;
         const double eta_i = viscous ? p.eta[i] : 0.0, rho_av_i = av ? p.rho[i] : 0.0;
