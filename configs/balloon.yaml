@@ -5,11 +5,13 @@
 # gravity. rheo/solid k = 1, r_c = 1, gamma = 1; quintic, h = 3; shifting; eta = 0.05,
 # zeta = 0.05; dt = 0.1, 30000 steps. With --set materials.skin.bond.critical_strain=0.05 the
 # balloon pops on impact.
+# Without gravity the bounced balloon rises at about 0.022 for the rest of the run: the domain
+# reaches y = 130 so that its top (y = 103 at t = 3000) stays inside.
 title: Balloon hitting a floor (reduced units)
 dimension: 2
 domain:
   lo: [-70, -3]
-  hi: [70, 100]
+  hi: [70, 130]
   boundary: [open, open]
 kernel:
   type: quintic

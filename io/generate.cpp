@@ -5,6 +5,8 @@
 #include <optional>
 #include <random>
 
+#include <fmt/format.h>
+
 #include "io/expression.hpp"
 
 namespace rheo {
@@ -52,7 +54,28 @@ std::vector<Vec> lattice_points(const BodySpec& b, int dim) {
   return pts;
 }
 
+[[noreturn]] void throw_not_finite(const std::string& key, const std::string& text, double value, const Vec& x,
+                                   int dim) {
+  throw InputError(fmt::format("{}: '{}' is {} at the particle at ({}) (after the lattice jitter): expected a "
+                               "finite value at every particle",
+                               key, text, std::isnan(value) ? "NaN" : value > 0 ? "inf" : "-inf", fmt::join(x.data(), x.data() + dim, ", ")));
+}
+
 }  // namespace
+
+double lattice_sites(const BodySpec& b, int dim) {
+  Vec lo, hi;
+  b.shape.bounds(dim, lo, hi);
+  const LatticeSpec& l = b.lattice;
+  const Vec origin = l.origin.value_or(lo);
+  // The index ranges of lattice_points, each widened by one site on both sides.
+  double sites = 1.0;
+  for (int a = 0; a < dim; ++a) {
+    const double step = l.type == LatticeSpec::Type::hex && a == 1 ? std::sqrt(3.0) / 2.0 * l.spacing : l.spacing;
+    sites *= std::ceil((hi[a] - origin[a]) / step) - std::floor((lo[a] - origin[a]) / step) + 3.0;
+  }
+  return sites;
+}
 
 std::vector<Vec> body_points(const BodySpec& b, const Domain& domain, std::size_t* in_shape) {
   std::vector<Vec> pts = lattice_points(b, domain.dim);
@@ -127,9 +150,18 @@ Generated generate_particles(const Scene& sc) {
         rho = mat.eos.density(mat.eos.background + mat.rho0 * g_norm * depth);
         if (b.mass <= 0.0) m = rho * b.lattice.cell_volume(sc.dim);
       }
+      const double temp = temperature_field ? (*temperature_field)(x[0], x[1], x[2]) : b.temperature;
+      // The reader checked the lattice points; jitter moves them, so the values are checked again.
+      const std::size_t body = static_cast<std::size_t>(&b - sc.bodies.data());
+      for (int a = 0; a < sc.dim && b.velocity.kind == VelocitySpec::Kind::expression; ++a)
+        if (!std::isfinite(v[a]))
+          throw_not_finite(fmt::format("bodies[{}].velocity.expression[{}]", body, a),
+                           b.velocity.expression[static_cast<std::size_t>(a)], v[a], x, sc.dim);
+      if (temperature_field && !std::isfinite(temp))
+        throw_not_finite(fmt::format("bodies[{}].temperature.expression", body), b.temperature_expression, temp, x,
+                         sc.dim);
       p.add(x, v, m, b.material, b.phase, b.motion);
       g.density.push_back(rho);
-      const double temp = temperature_field ? (*temperature_field)(x[0], x[1], x[2]) : b.temperature;
       g.energy.push_back(mat.thermal.energy(temp, b.phase == Phase::fluid));
       g.hold_temperature.push_back(b.hold_temperature ? 1 : 0);
       g.body.push_back(static_cast<int>(&b - sc.bodies.data()));

@@ -16,6 +16,11 @@ struct Generated {
 
 Generated generate_particles(const Scene& scene);
 
+// The number of lattice sites that set-up visits for a body (those in its bounding box, a
+// bound on its particle count), in floating point so that no lattice overflows it. The scene
+// reader refuses a body whose count does not fit in memory before anything is allocated.
+double lattice_sites(const BodySpec& body, int dim);
+
 // A body's lattice points inside its shape, before jitter, without those that a periodic axis
 // would put on top of their own image; `in_shape` receives the count before that filter. The
 // scene reader uses them to refuse empty and overlapping bodies.

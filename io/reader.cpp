@@ -1,6 +1,7 @@
 #include "io/reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -116,6 +117,10 @@ std::optional<double> MapReader::maybe_number(const std::string& key) {
   double x = 0.0;
   if (!v.IsScalar() || !YAML::convert<double>::decode(v, x)) {
     error(key, "expected a number, got " + describe(v));
+    return std::nullopt;
+  }
+  if (!std::isfinite(x)) {
+    error(key, "expected a finite number, got " + describe(v));
     return std::nullopt;
   }
   out_[key] = x;
@@ -246,9 +251,10 @@ std::optional<Vec> MapReader::vec(const std::string& key, bool required) {
   YAML::Node seq(YAML::NodeType::Sequence);
   for (int a = 0; a < dim_; ++a) {
     double x = 0.0;
-    if (!v[a].IsScalar() || !YAML::convert<double>::decode(v[a], x)) {
+    if (!v[a].IsScalar() || !YAML::convert<double>::decode(v[a], x) || !std::isfinite(x)) {
       errors_.add(v[a].Mark(), path(key) + "[" + std::to_string(a) + "]",
-                  "expected a number, got " + describe(v[a]));
+                  std::string(std::isfinite(x) ? "expected a number" : "expected a finite number") +
+                      ", got " + describe(v[a]));
       return std::nullopt;
     }
     out[a] = x;

@@ -336,8 +336,15 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
       write_frame(st.p, st.time);
     }
     progress.begin(st);
+    std::size_t lost = sim.lost_particles();
     while (!sim.finished()) {
       sim.step();
+      if (sim.lost_particles() != lost) {
+        progress.clear();
+        log.line(fmt::format("step {}: {} particle(s) left the domain and were removed (numerics.lost: remove); "
+                             "{} removed so far", st.step, sim.lost_particles() - lost, sim.lost_particles()));
+        lost = sim.lost_particles();
+      }
       if (st.step % sc.output.thermo_every == 0) thermo.row(sim.diagnostics());
       bool frame_due = false;
       if (sc.output.every_steps > 0) {

@@ -2,6 +2,8 @@
 #include "io/scene.hpp"
 
 #include <fmt/format.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -78,6 +80,53 @@ namespace {
 
 // Numbers in messages as the user would write them: -2, 0.5, 1e-05.
 std::string num(double x) { return fmt::format("{:g}", x); }
+
+// A --set key path as messages write it: list indices in brackets (bodies.0.shape -> bodies[0].shape).
+std::string bracketed(const std::string& path) {
+  std::string out;
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');) {
+    if (!part.empty() && part.find_first_not_of("0123456789") == std::string::npos) out += "[" + part + "]";
+    else out += (out.empty() ? "" : ".") + part;
+  }
+  return out;
+}
+
+// "1.5 GB", "12 TB": sizes in messages.
+std::string bytes_text(double b) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB"};
+  int u = 0;
+  while (b >= 1000.0 && u < 5) {
+    b /= 1000.0;
+    ++u;
+  }
+  return fmt::format("{:.3g} {}", b, units[u]);
+}
+
+// The memory a run may use, in words for messages: the machine's physical memory, or less where
+// this process's address space or data segment is limited (ulimit -v, -d).
+std::pair<double, std::string> usable_memory() {
+  double bytes = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  std::string what = "this machine has";
+  for (int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    struct rlimit lim {};
+    if (::getrlimit(resource, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY && static_cast<double>(lim.rlim_cur) < bytes) {
+      bytes = static_cast<double>(lim.rlim_cur);
+      what = resource == RLIMIT_AS ? "this process's address space is limited to (ulimit -v)"
+                                   : "this process's data is limited to (ulimit -d)";
+    }
+  }
+  return {bytes, what};
+}
+
+// A particle's share of a run's memory: its fields and about 8 B per neighbour candidate (within
+// 1.15 support radii). At 1e6 particles with three spacings per support radius this gives 900 B
+// in 2D and 2000 B in 3D, at or above the measured 830-920 and 1550-1770 (docs/performance.md).
+double bytes_per_particle(int dim, double support_over_spacing, double sites) {
+  const double r = 1.15 * std::max(support_over_spacing, 1.0);
+  const double candidates = dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+  return 600.0 + 8.0 * std::min(candidates, sites);
+}
 
 // ---- overrides: key.path=value, value parsed as YAML --------------------------------------
 void apply_override(YAML::Node root, const std::string& assignment, ErrorList& errors) {
@@ -392,9 +441,22 @@ void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& 
     fx.names.push_back(name);
     if (name == "continuity") {
       fx.continuity = true;
-      fx.fluid.diffusion = r.number("diffusion", 0.1 * sc.support_radius / 3.0 * -1.0);
-      if (fx.fluid.diffusion < 0.0) o["diffusion"] = "0.1 h c / 3 per material";
-      r.require(!r.has("diffusion") || fx.fluid.diffusion >= 0.0, "diffusion", "expected >= 0");
+      // `auto` (the default): 0.1 h c / 3 with each material's sound speed, marked by a
+      // negative value; the resolved scene keeps the word, so it reads back as it was.
+      const YAML::Node given = r.raw("diffusion");
+      if (!r.has("diffusion") || (given.IsScalar() && given.Scalar() == "auto")) {
+        r.touch("diffusion");
+        fx.fluid.diffusion = -1.0;
+        o["diffusion"] = "auto";
+      } else if (double x = 0.0; given.IsScalar() && YAML::convert<double>::decode(given, x)) {
+        const auto d = r.maybe_number("diffusion");
+        fx.fluid.diffusion = d.value_or(-1.0);
+        r.require(!d || *d >= 0.0, "diffusion", "expected >= 0, got " + num(d.value_or(0.0)));
+      } else {
+        r.touch("diffusion");
+        r.require(false, "diffusion",
+                  "expected auto (0.1 h c / 3 per material) or a number >= 0, got " + describe(given));
+      }
       const std::string form = r.choice("form", {"antuono", "fluctuation"}, default_form);
       fx.fluid.antuono = form != "fluctuation";
       r.require(!(form == "fluctuation" && sc.rk_order >= 1), "form",
@@ -544,8 +606,15 @@ void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& 
 // space (lattice points of one inside the other's shape) unless one of them has allow_overlap;
 // then only particles at the very same point. Only bodies whose shape and lattice were read
 // without errors are checked.
-void check_body_points(const Scene& sc, const std::vector<bool>& ok,
-                       const std::vector<YAML::Mark>& shape_at, ErrorList& errors) {
+// An initial field given as an expression (a velocity component or the temperature), where the
+// scene gives it: each must be finite at every particle.
+struct FieldExpression {
+  std::string text, path;
+  YAML::Mark mark;
+};
+
+void check_body_points(const Scene& sc, const std::vector<bool>& ok, const std::vector<YAML::Mark>& shape_at,
+                       const std::vector<std::vector<FieldExpression>>& fields, ErrorList& errors) {
   const std::size_t n = sc.bodies.size();
   std::vector<std::vector<Vec>> pts(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -558,6 +627,17 @@ void check_body_points(const Scene& sc, const std::vector<bool>& ok,
       errors.add(shape_at[k], "bodies[" + num(k) + "].shape",
                  "no lattice point falls inside the shape (lattice spacing " +
                      num(sc.bodies[k].lattice.spacing) + "): the body would have no particles");
+    for (const FieldExpression& f : fields[k]) {
+      const Expression e = Expression::parse(f.text);
+      for (const Vec& x : pts[k]) {
+        const double v = e(x[0], x[1], x[2]);
+        if (std::isfinite(v)) continue;
+        errors.add(f.mark, f.path,
+                   fmt::format("'{}' is {} at the particle at ({}): expected a finite value at every particle",
+                               f.text, std::isnan(v) ? "NaN" : v > 0 ? "inf" : "-inf", fmt::join(x.data(), x.data() + sc.dim, ", ")));
+        break;
+      }
+    }
   }
   // Positions on a grid much finer than any spacing, to find particles on top of each other.
   auto cell = [](const Vec& x, double tol) {
@@ -746,6 +826,12 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
   // bodies
   std::vector<bool> body_geometry_ok;
   std::vector<YAML::Mark> body_shape_at;
+  std::vector<std::vector<FieldExpression>> body_fields;
+  // The particles' memory must fit in the machine's (checked before any lattice point is made).
+  const auto [memory, memory_is] = usable_memory();
+  double lattice_sites_total = 0.0, lattice_bytes_total = 0.0, largest_sites = -1.0;
+  YAML::Mark largest_lattice_at = top.mark("bodies");
+  std::string largest_lattice_path = "bodies";
   {
     YAML::Node o(YAML::NodeType::Sequence);
     top.touch("bodies");
@@ -790,6 +876,8 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
           s.finish();
           bo["shape"] = so;
         }
+        std::string l_key = "spacing";
+        YAML::Mark l_mark = r.mark("lattice");
         {
           YAML::Node lo(YAML::NodeType::Map);
           if (!r.has("lattice")) r.require(false, "lattice", "missing required key (type and spacing)");
@@ -808,12 +896,41 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
           }
           l.finish();
           bo["lattice"] = lo;
+          l_key = l.has("number_density") ? "number_density" : "spacing";
+          l_mark = l.mark(l_key);
         }
-        // Shape and lattice without errors: lattice points can be made (checked below).
+        // Shape and lattice without errors: lattice points can be made (checked below), once
+        // their count is known to fit in memory.
         body_geometry_ok.push_back(errors.messages().size() == errors_before);
+        if (body_geometry_ok.back()) {
+          const double sites = lattice_sites(b, dim);
+          lattice_sites_total += sites;
+          lattice_bytes_total += sites * bytes_per_particle(dim, sc.support_radius / b.lattice.spacing, sites);
+          if (sites > largest_sites) {
+            largest_sites = sites;
+            largest_lattice_at = l_mark;
+            largest_lattice_path = path + ".lattice." + l_key;
+          }
+          if (!(lattice_bytes_total <= memory)) body_geometry_ok.back() = false;
+        }
         body_shape_at.push_back(r.mark("shape"));
         b.allow_overlap = r.boolean("allow_overlap", false);
         b.velocity = read_velocity(r, dim);
+        body_fields.emplace_back();
+        if (b.velocity.kind == VelocitySpec::Kind::expression) {
+          const YAML::Node given = r.raw("velocity")["expression"];
+          for (std::size_t a = 0; a < b.velocity.expression.size() && a < given.size(); ++a) {
+            const std::string& text = b.velocity.expression[a];
+            bool parses = true;
+            try {
+              (void)Expression::parse(text);
+            } catch (const std::exception&) {
+              parses = false;  // already reported
+            }
+            if (parses)
+              body_fields.back().push_back({text, path + ".velocity.expression[" + num(a) + "]", given[a].Mark()});
+          }
+        }
         if (r.has("mass")) {
           b.mass = r.number("mass", -1.0);
           r.require(b.mass > 0.0, "mass", "expected > 0, got " + num(b.mass));
@@ -829,6 +946,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
               try {
                 (void)Expression::parse(*expr);
                 b.temperature_expression = *expr;
+                body_fields.back().push_back({*expr, t.path("expression"), t.mark("expression")});
               } catch (const std::exception& ex) {
                 t.require(false, "expression", std::string("cannot parse '") + *expr + "': " + ex.what());
               }
@@ -864,7 +982,12 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
       }
     }
     resolved["bodies"] = o;
-    check_body_points(sc, body_geometry_ok, body_shape_at, errors);
+    if (!(lattice_bytes_total <= memory))
+      errors.add(largest_lattice_at, largest_lattice_path,
+                 fmt::format("the bodies' lattices would make up to {:.3g} particles, needing about {} of "
+                             "memory; {} {}: use a coarser lattice or a smaller body",
+                             lattice_sites_total, bytes_text(lattice_bytes_total), memory_is, bytes_text(memory)));
+    check_body_points(sc, body_geometry_ok, body_shape_at, body_fields, errors);
   }
 
   // time
@@ -973,6 +1096,11 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     r.require(sc.numerics.density_low < 1.0 && sc.numerics.density_high > 1.0, "density_high",
               "expected density_low < 1 < density_high");
     sc.numerics.max_speed = r.number("max_speed", -1.0);
+    sc.numerics.remove_lost = r.choice("lost", {"error", "remove"}, "error") == "remove";
+    bool open_face = false;
+    for (int a = 0; a < dim; ++a) open_face = open_face || !sc.domain.periodic(a);
+    r.require(!sc.numerics.remove_lost || open_face, "lost",
+              "remove needs a domain face that is not periodic to leave through");
     r.finish();
     resolved["numerics"] = o;
   }
@@ -1007,8 +1135,13 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
                "fluid meets solid bodies: add effect 'walls' so solids push back on the fluid");
   // Walls (bodies that are not free) never change phase; only free materials need phase data.
   std::vector<bool> free_material(sc.materials.size(), false);
+  // A body's material index is valid only when its material was found (else already reported).
+  auto material_of = [&](const BodySpec& b) {
+    return b.material < static_cast<int>(sc.materials.size()) ? static_cast<std::size_t>(b.material)
+                                                                : sc.materials.size();
+  };
   for (const auto& b : sc.bodies)
-    if (b.motion == Motion::free) free_material[static_cast<std::size_t>(b.material)] = true;
+    if (b.motion == Motion::free && material_of(b) < sc.materials.size()) free_material[material_of(b)] = true;
   for (std::size_t k = 0; k < sc.materials.size(); ++k) {
     const Material& m = sc.materials[k];
     if (!free_material[k]) continue;
@@ -1027,9 +1160,9 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
   // Walls (fixed or driven solid bodies) meet free solids but never each other.
   std::vector<bool> can_be_solid(sc.materials.size(), false), wall(sc.materials.size(), false);
   for (const auto& b : sc.bodies) {
-    if (b.motion == Motion::free && (b.phase == Phase::solid || fx.phase_change))
-      can_be_solid[static_cast<std::size_t>(b.material)] = true;
-    if (b.motion != Motion::free && b.phase == Phase::solid) wall[static_cast<std::size_t>(b.material)] = true;
+    if (material_of(b) == sc.materials.size()) continue;
+    if (b.motion == Motion::free && (b.phase == Phase::solid || fx.phase_change)) can_be_solid[material_of(b)] = true;
+    if (b.motion != Motion::free && b.phase == Phase::solid) wall[material_of(b)] = true;
   }
   if (fx.bonds)
     for (std::size_t k = 0; k < sc.materials.size(); ++k)
@@ -1164,8 +1297,10 @@ Scene load_scene_text(const std::string& text, const std::string& name,
     // (The value's own position, if any, is that of the --set text, not of the file.)
     for (auto& m : messages)
       for (const auto& o : overrides) {
-        const std::string tail = ": error: " + o.substr(0, o.find('=')) + ":";
-        const auto at = m.find(tail);
+        const std::string key = ": error: " + bracketed(o.substr(0, o.find('=')));
+        auto at = m.find(key + ":");
+        if (at == std::string::npos) at = m.find(key + "[");
+        if (at == std::string::npos) at = m.find(key + ".");
         if (m.rfind(name, 0) == 0 && at != std::string::npos && m.find(": error: ") == at)
           m = name + ": error: --set " + m.substr(at + 9);
       }

@@ -11,6 +11,10 @@
 #include "io/sweep.hpp"
 #include "io/scene.hpp"
 
+namespace {
+constexpr int kMaxThreads = 4096;
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"rheo: mixed-phase SPH in the RHEO style"};
   app.require_subcommand(1);
@@ -26,7 +30,8 @@ int main(int argc, char** argv) {
   scene_opt->excludes(restart_opt);
   run->add_option("-o,--output", opt.outdir, "output folder")->capture_default_str()->excludes(restart_opt);
   run->add_option("--set", sets, "override a scene key: key.path=value (value parsed as YAML)");
-  run->add_option("--threads", opt.threads, "OpenMP threads (default: all cores; on restart: the checkpoint's)");
+  run->add_option("--threads", opt.threads, "OpenMP threads (default: all cores; on restart: the checkpoint's)")
+      ->check(CLI::Range(1, kMaxThreads));
   run->add_flag("-f,--force", opt.force, "overwrite an earlier run in the output folder");
   run->add_flag("-q,--quiet", opt.quiet, "log to the output folder only");
   run->add_flag("-v,--verbose", opt.verbose, "every diagnostic on each log line");
@@ -48,8 +53,9 @@ int main(int argc, char** argv) {
   sweep->add_option("--sweep", sweeps, "key.path=v1,v2,... (values parsed as YAML; repeat for more keys)");
   sweep->add_option("--set", sweep_sets, "override a key in every case: key.path=value");
   sweep->add_option("-o,--output", sweep_opt.outdir, "sweep folder (one sub-folder per case)")->capture_default_str();
-  sweep->add_option("-j,--jobs", sweep_opt.jobs, "cases run at once")->capture_default_str();
-  sweep->add_option("--threads", sweep_opt.threads, "threads per case (default: cores / jobs)");
+  sweep->add_option("-j,--jobs", sweep_opt.jobs, "cases run at once")->capture_default_str()->check(CLI::Range(1, 4096));
+  sweep->add_option("--threads", sweep_opt.threads, "threads per case (default: cores / jobs)")
+      ->check(CLI::Range(1, kMaxThreads));
   sweep->add_option("--metrics", metrics, "thermo.csv columns for summary.csv, comma-separated (default: kinetic_energy)");
   sweep->add_option("--emit", sweep_opt.emit, "write a job list instead of running: parallel (GNU parallel) or slurm")
       ->check(CLI::IsMember({"parallel", "slurm"}));

@@ -146,6 +146,34 @@ void Particles::reorder(const std::vector<std::size_t>& order) {
   });
 }
 
+void Particles::keep_owned(const std::vector<std::size_t>& keep) {
+  drop_halo();
+  std::vector<std::int64_t> gone;
+  for (std::size_t i = 0, k = 0; i < n_local; ++i) {
+    if (k < keep.size() && keep[k] == i) ++k;
+    else gone.push_back(id[i]);
+  }
+  for_each_field([&](const char*, auto& f) {
+    if (f.empty()) return;
+    for (std::size_t k = 0; k < keep.size(); ++k) f[k] = f[keep[k]];
+    f.resize(keep.size());
+  });
+  n_local = keep.size();
+  if (bonds.empty()) return;
+  std::sort(gone.begin(), gone.end());
+  for (BondList& l : bonds)
+    for (int k = 0; k < l.count;) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (!std::binary_search(gone.begin(), gone.end(), l.partner[kk])) {
+        ++k;
+        continue;
+      }
+      l.partner[kk] = l.partner[static_cast<std::size_t>(l.count - 1)];
+      l.rest[kk] = l.rest[static_cast<std::size_t>(l.count - 1)];
+      --l.count;
+    }
+}
+
 void Particles::copy_to_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by) {
   drop_halo();
   const std::size_t total = n_local + src.size();

@@ -107,6 +107,9 @@ struct Particles {
   void assign_owned(const Particles& src);
   // Applies a permutation to the owned particles: new index k holds old index order[k].
   void reorder(const std::vector<std::size_t>& order);
+  // Keeps only the owned particles keep[0..] (ascending indices), in that order, and deletes the
+  // bonds to those removed, on the ends that stay; the halo is dropped.
+  void keep_owned(const std::vector<std::size_t>& keep);
   // Resizes every allocated field to n_local + count and copies halo entry g from src[g];
   // positions get the periodic shift added.
   void copy_to_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by);

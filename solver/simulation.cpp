@@ -65,6 +65,23 @@ Simulation::Simulation(State state, std::vector<std::unique_ptr<Effect>> effects
     max_speed_ = pressure ? 10.0 * c : std::numeric_limits<double>::infinity();
   }
   st_.dt = time_.dt;
+  initial_particles_ = st_.p.n_local;
+}
+
+bool Simulation::remove_lost_particles() {
+  Particles& p = st_.p;
+  const Domain& d = st_.domain;
+  std::vector<std::size_t> keep;
+  keep.reserve(p.n_local);
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    bool inside = true;
+    for (int a = 0; a < d.dim; ++a)
+      if (!d.periodic(a)) inside = inside && !(p.x[i][a] < d.lo[a]) && !(p.x[i][a] > d.hi[a]);
+    if (inside) keep.push_back(i);
+  }
+  if (keep.size() == p.n_local) return false;
+  p.keep_owned(keep);
+  return true;
 }
 
 void Simulation::refresh_halo() {
@@ -290,7 +307,8 @@ void Simulation::step() {
     ScopedTimer t(timers_, e->name());
     e->post_drift(st_);
   }
-  rebuild_neighbors();
+  // Removed particles change every index: the lists and images are built anew.
+  rebuild_neighbors(numerics_.remove_lost && remove_lost_particles());
   compute_forces();
   {
     ScopedTimer t(timers_, "integrate");
@@ -413,6 +431,7 @@ Diagnostics Simulation::diagnostics() const {
   d.emplace_back("momentum_y", mom[1]);
   d.emplace_back("momentum_z", mom[2]);
   d.emplace_back("mass", mass);
+  if (numerics_.remove_lost) d.emplace_back("lost_particles", static_cast<double>(lost_particles()));
   for (const auto& e : effects_) e->diagnostics(st_, d);
   // Total energy: kinetic plus every stored energy the enabled effects report.
   double total = ke;

@@ -28,6 +28,7 @@ struct NumericsSettings {
   double density_low = 0.5;      // fluid rho/rho0 must stay inside [low, high]
   double density_high = 2.0;
   double max_speed = -1.0;       // |v| above this is a failure; < 0: 10 x largest sound speed
+  bool remove_lost = false;      // a particle past an open boundary is removed (else a failure)
 };
 
 // Wall-clock seconds spent in each stage or effect, in the order first seen.
@@ -73,6 +74,8 @@ class Simulation {
   // One velocity-Verlet step. Throws NumericalFailure when the state goes bad.
   void step();
   bool finished() const;
+  // Particles removed for leaving the domain through an open boundary (numerics.lost: remove).
+  std::size_t lost_particles() const { return initial_particles_ - st_.p.n_local; }
 
   State& state() { return st_; }
   const State& state() const { return st_; }
@@ -105,6 +108,8 @@ class Simulation {
   void compute_forces();
   void choose_dt();
   void refresh_halo();
+  // Removes the owned particles past a non-periodic face of the domain; true if any were.
+  bool remove_lost_particles();
 
   State st_;
   std::vector<std::unique_ptr<Effect>> effects_;
@@ -123,6 +128,7 @@ class Simulation {
   double pair_steps_ = 0.0;
   double time_origin_ = 0.0;
   std::int64_t step_origin_ = 0;
+  std::size_t initial_particles_ = 0;  // as set up from the scene (restarts construct the same)
   Particles last_good_;
   double last_good_time_ = 0.0;
   std::int64_t last_good_step_ = 0;

@@ -59,6 +59,10 @@ add_test(NAME paraview.render_dam_break
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview_render.sh $<TARGET_FILE:rheo>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview_render)
 set_tests_properties(paraview.render_dam_break PROPERTIES LABELS paraview SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME cli.user_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/user_input.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_user_input)
+set_tests_properties(cli.user_input PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME cli.checkpoint_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_restart)

@@ -156,5 +156,37 @@ TEST(Scene, EveryShippedConfigLoads) {
   }
 }
 
+// A lattice far too fine for its body is refused before a single point is made: the message is
+// at the spacing and gives the particle count, the memory it needs and the memory there is.
+TEST(Scene, LatticeThatDoesNotFitInMemoryIsRefusedAtTheSpacing) {
+  const std::string fine = replace(kMinimal, "spacing: 1.0}", "spacing: 1e-5}");
+  const auto e = errors_of(fine);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].rfind("scene.yaml:17:36: error: bodies[0].lattice.spacing: the bodies' lattices would make up to 1e+12 "
+                       "particles, needing about ",
+                       0),
+            0u)
+      << e[0];
+  EXPECT_NE(e[0].find("of memory; this machine has "), std::string::npos) << e[0];
+  // 1e6 particles (about 1 GB) fit.
+  EXPECT_TRUE(errors_of(replace(kMinimal, "spacing: 1.0}", "spacing: 0.01}")).empty());
+}
+
+// The resolved scene of a scene that leaves every default to the reader reads back as the same
+// scene (continuity.diffusion's default is the word auto, not a number).
+TEST(Scene, ResolvedSceneReadsBackWithTheSameValues) {
+  const Scene sc = load_scene_text(kMinimal, "scene.yaml");
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << sc.resolved;
+  const Scene again = load_scene_text(out.c_str(), "scene.resolved.yaml");
+  EXPECT_EQ(again.effects.fluid.diffusion, sc.effects.fluid.diffusion);
+  EXPECT_LT(sc.effects.fluid.diffusion, 0.0);  // auto: per material
+  YAML::Emitter twice;
+  twice.SetDoublePrecision(17);
+  twice << again.resolved;
+  EXPECT_EQ(std::string(twice.c_str()), std::string(out.c_str()));
+}
+
 }  // namespace
 }  // namespace rheo
