@@ -1,6 +1,6 @@
 # Wrong type: materials as a list instead of a map.
-# expect: 51_materials_as_list.yaml:11:12: error: materials: expected a map of materials by name, got a list
-# expect: 51_materials_as_list.yaml:14:15: error: bodies[0].material: unknown material 'water'
+# expect: 51_materials_as_list.yaml:12:12: error: materials: expected a map of materials by name, got a list
+# expect: 51_materials_as_list.yaml:15:15: error: bodies[0].material: unknown material 'water'
 # fixed-by: --set 'materials={water: {density: 1000, sound_speed: 10}}'
 dimension: 2
 domain:
