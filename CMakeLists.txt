@@ -30,6 +30,7 @@ add_library(rheo_core
   solver/neighbors.cpp
   solver/simulation.cpp
   solver/registry.cpp
+  solver/thread_governor.cpp
   physics/kernels.cpp
   physics/rk.cpp
   physics/eos.cpp

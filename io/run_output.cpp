@@ -17,6 +17,7 @@
 #include "io/hdf5_output.hpp"
 #include "io/vtk_output.hpp"
 #include "solver/registry.hpp"
+#include "solver/thread_governor.hpp"
 
 namespace rheo {
 
@@ -282,8 +283,11 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
 
   const auto wall_start = Clock::now();
   auto last_checkpoint_wall = wall_start;
+  ThreadGovernor governor(omp_get_max_threads(), !opt.fixed_threads);
   const std::int64_t steps_at_start = resumed ? from->run.step : 0;
-  log.line(fmt::format("rheo: {} | {}D, {} particles, {} thread(s)", sc.path, sc.dim, st.p.n_local, omp_get_max_threads()));
+  log.line(fmt::format("rheo: {} | {}D, {} particles, {} thread(s){}", sc.path, sc.dim, st.p.n_local,
+                       governor.max_threads(),
+                       governor.max_threads() > 1 && !opt.fixed_threads ? " (fewer while the cores are shared)" : ""));
   log.line(fmt::format("kernel {}, h = {}; effects: {}", kernel_name(sc), sc.support_radius, effect_list(sc)));
   if (resumed)
     log.line(fmt::format("restart: from {} (step {}, t = {:.9g}, {} frames so far)", from_path, from->run.step,
@@ -310,7 +314,7 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
     c.output = prog;
     c.scene = yaml_text(sc.resolved);
     c.scene_path = sc.path;
-    c.threads = omp_get_max_threads();
+    c.threads = governor.max_threads();
     fs::create_directories(out / "checkpoints");
     const fs::path path = out / "checkpoints" / fmt::format("checkpoint_{:012d}.h5", c.run.step);
     write_checkpoint(path.string(), p, c);
@@ -339,6 +343,10 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
     std::size_t lost = sim.lost_particles();
     while (!sim.finished()) {
       sim.step();
+      if (const std::string change = governor.after_step(); !change.empty()) {
+        progress.clear();
+        log.line(fmt::format("step {}: {}", st.step, change));
+      }
       if (sim.lost_particles() != lost) {
         progress.clear();
         log.line(fmt::format("step {}: {} particle(s) left the domain and were removed (numerics.lost: remove); "
@@ -527,11 +535,10 @@ int restart_run(const std::string& run_dir, const std::vector<std::string>& over
   }
   if (path.empty()) throw InputError(run_dir + ": error: no readable checkpoint in checkpoints/\n");
   const Scene sc = load_scene_text(ck.scene, ck.scene_path, overrides);
+  // Results do not depend on the thread count (every reduction is a min, a max or an integer
+  // count, and every sum runs in particle order), so any count continues the run exactly.
   if (opt.threads <= 0) opt.threads = ck.threads;
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  if (opt.threads != ck.threads)
-    std::cerr << fmt::format("warning: the checkpoint was written with {} thread(s), this run uses {}: results "
-                             "will differ in the last digits from an uninterrupted run\n", ck.threads, opt.threads);
   auto sim = make_simulation(sc);
   read_checkpoint_particles(path, sim->state().p);
   opt.outdir = run_dir;

@@ -14,7 +14,8 @@ enum ExitCode { kExitOk = 0, kExitOther = 1, kExitBadInput = 2, kExitNumerical =
 
 struct RunOptions {
   std::string outdir = "out";
-  int threads = 0;       // 0: OpenMP default (on restart: the checkpoint's thread count)
+  int threads = 0;       // the most threads; 0: every core (on restart: the checkpoint's count)
+  bool fixed_threads = false;  // keep that count even while other processes share the cores
   bool quiet = false;    // log to the output folder only
   bool verbose = false;  // every diagnostic on each log line
   bool force = false;    // overwrite a previous run in outdir

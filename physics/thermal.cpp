@@ -109,6 +109,18 @@ void PhaseChange::diagnostics(const State& st, Diagnostics& d) const {
   d.emplace_back("melted_total", static_cast<double>(melted_));
 }
 
+void PhaseChange::save_state(Diagnostics& d) const {
+  d.emplace_back("froze", static_cast<double>(froze_));
+  d.emplace_back("melted", static_cast<double>(melted_));
+}
+
+void PhaseChange::load_state(const Diagnostics& d) {
+  for (const auto& [key, value] : d) {
+    if (key == "froze") froze_ = static_cast<std::size_t>(value);
+    if (key == "melted") melted_ = static_cast<std::size_t>(value);
+  }
+}
+
 void Heating::force(State& st) {
   Particles& p = st.p;
   for_each_owned(p, [&](std::size_t i) {

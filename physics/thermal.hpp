@@ -62,6 +62,9 @@ class PhaseChange final : public Effect {
   void allocate(Particles& p) const override { p.allocate(Field::thermal); }
   void post_drift(State& st) override;
   void diagnostics(const State& st, Diagnostics& d) const override;
+  // The running totals of froze_total and melted_total go into checkpoints.
+  void save_state(Diagnostics& d) const override;
+  void load_state(const Diagnostics& d) override;
   // Applies the phase rule to particle i; returns +1 melted, -1 froze, 0 unchanged.
   int update(State& st, std::size_t i) const;
 

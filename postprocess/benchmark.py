@@ -13,6 +13,9 @@ Sections (all measured in this one run, on this machine):
   threads    two threads against one on scenes of 1e5 particles and more.
   scale      time per particle-step and peak memory per particle from 1e4 to 1e6 particles, 2D and 3D.
   pysph      the same scenes in PySPH (postprocess/pysph_compare.py), same particle counts, 2 threads.
+  contention two 2-thread runs started together against one alone, with the thread governor and
+             with --fixed-threads (wall seconds of the whole process); not in the default list
+             (it needs the machine to itself): --only contention --docs docs/contention.md
 
 Step times are the solver's own stage timers (the `stage` table at the end of log.txt: the steps,
 without start-up, frames and checkpoints); memory is the process's peak resident set (VmHWM).
@@ -28,6 +31,7 @@ import re
 import statistics
 import subprocess
 import sys
+import time
 
 from rheo_log import cpu_model, stage_rows, summary
 
@@ -320,6 +324,52 @@ def section_pysph(args, result):
 
 
 # ---- report --------------------------------------------------------------------------------------
+def section_contention(args, result):
+    """Two runs sharing the cores against one alone, with the thread governor and without."""
+    steps = 300 if args.quick else 1500
+    sc = quiet_output(load("taylor_green"), steps)
+    d = os.path.join(args.out, "contention")
+    os.makedirs(d, exist_ok=True)
+    path = os.path.join(d, "scene.yaml")
+    with open(path, "w") as f:
+        yaml.safe_dump(sc, f, sort_keys=False)
+
+    def start(name, fixed):
+        cmd = [args.rheo, "run", path, "-o", os.path.join(d, name), "--force", "-q", "--no-progress", "--threads", "2"]
+        return subprocess.Popen(cmd + (["--fixed-threads"] if fixed else []), stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+
+    def timed(names, fixed):
+        """Starts one run per name at once; returns each one's wall seconds."""
+        t0 = time.time()
+        procs = [start(n, fixed) for n in names]
+        walls = []
+        for p in procs:
+            if p.wait() != 0:
+                raise RuntimeError("rheo failed in the contention section")
+            walls.append(time.time() - t0)
+        return walls
+
+    rounds = []
+    for r in range(1 if args.quick else args.reps):
+        got = {}
+        # The order alternates between rounds: the host drifts within minutes.
+        for fixed in ((False, True) if r % 2 == 0 else (True, False)):
+            key = "fixed" if fixed else "governed"
+            got["alone_" + key] = timed(["alone_" + key], fixed)[0]
+            got["pair_" + key] = timed(["pair_a_" + key, "pair_b_" + key], fixed)
+        rounds.append(got)
+        print("  contention round %d: %s" % (r, got), flush=True)
+    med = lambda key: statistics.median(x[key] for x in rounds)
+    pair = lambda key: statistics.median(v for x in rounds for v in x[key])
+    worst = lambda key: max(v for x in rounds for v in x[key])
+    result["contention"] = {
+        "scene": "taylor_green", "steps": steps, "particles": 1600, "rounds": rounds,
+        "alone_governed": med("alone_governed"), "alone_fixed": med("alone_fixed"),
+        "pair_governed": pair("pair_governed"), "pair_fixed": pair("pair_fixed"),
+        "pair_governed_worst": worst("pair_governed"), "pair_fixed_worst": worst("pair_fixed")}
+
+
 def machine():
     info = {"python": platform.python_version(), "kernel": platform.release()}
     info["cpu"] = cpu_model()
@@ -405,6 +455,25 @@ def report(result, path):
         p = result["pysph"]
         md.append(p.get("markdown", "Skipped: %s\n" % p.get("skipped")))
         md.append("")
+    if "contention" in result:
+        c = result["contention"]
+        md.append("## Two runs sharing the cores\n")
+        md.append("`configs/taylor_green.yaml`, %d steps, no frames, `--threads 2` on the %s cores: one run alone, then two "
+                  "started together, with the thread governor (the default: fewer threads while the run's threads wait "
+                  "for a core) and with `--fixed-threads` (two threads throughout); %d rounds, the order alternating, "
+                  "wall seconds of the whole process, medians (pairs: the median and the slower of every run of every "
+                  "round). Targets: each of two runs together within 2.5 x of one alone; one run alone no slower than "
+                  "with fixed threads.\n" % (c["steps"], result["machine"].get("cores"), len(c["rounds"])))
+        md.append("| threads | alone s | two together s (median, slowest) | together / alone (slowest) |")
+        md.append("|---|---|---|---|")
+        for key, label in (("governed", "governed (default)"), ("fixed", "`--fixed-threads`")):
+            md.append("| %s | %.2f | %.2f, %.2f | **%.2f x** (%.2f x) |" % (
+                label, c["alone_" + key], c["pair_" + key], c["pair_%s_worst" % key],
+                c["pair_" + key] / c["alone_" + key], c["pair_%s_worst" % key] / c["alone_" + key]))
+        md.append("\nOne run alone, governed against fixed: **%.2f x** the time.\n" % (c["alone_governed"] / c["alone_fixed"]))
+        md.append("Rounds: " + "; ".join("alone %.2f / %.2f, together %s / %s" % (
+            r["alone_governed"], r["alone_fixed"], ", ".join("%.2f" % v for v in r["pair_governed"]),
+            ", ".join("%.2f" % v for v in r["pair_fixed"])) for r in c["rounds"]) + " (governed / fixed).\n")
     if "stages" in result:
         md.append("## Stages (Google Benchmark, one thread)\n")
         ctx = result.get("benchmark_context", {})
@@ -439,7 +508,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     result = {"machine": machine()}
     sections = {"stages": section_stages, "reference": section_reference, "threads": section_threads,
-                "scale": section_scale, "pysph": section_pysph}
+                "scale": section_scale, "pysph": section_pysph, "contention": section_contention}
     for name in args.only.split(","):
         print("benchmark: %s" % name, flush=True)
         sections[name](args, result)

@@ -7,4 +7,4 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
-ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark' "$@"
+ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark|scenes_long' "$@"

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a scene key: key.path=value (value parsed as YAML)");
   run->add_option("--threads", opt.threads, "OpenMP threads (default: all cores; on restart: the checkpoint's)")
       ->check(CLI::Range(1, kMaxThreads));
+  run->add_flag("--fixed-threads", opt.fixed_threads,
+                "use --threads threads throughout (default: fewer while other processes share the cores)");
   run->add_flag("-f,--force", opt.force, "overwrite an earlier run in the output folder");
   run->add_flag("-q,--quiet", opt.quiet, "log to the output folder only");
   run->add_flag("-v,--verbose", opt.verbose, "every diagnostic on each log line");

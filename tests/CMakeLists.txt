@@ -33,6 +33,9 @@ rheo_test_executable(validation_tests validation 900
 # `ctest -L validation_open`.
 rheo_test_executable(open_validation_tests validation_open 900 validation/test_dam_break_front.cpp)
 
+set(RHEO_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python with numpy, matplotlib, vtk and yaml for the postprocessing tests")
+
 # The command-line program end to end: exit codes and files.
 add_test(NAME cli.check_every_config
          COMMAND ${CMAKE_COMMAND} -DRHEO=$<TARGET_FILE:rheo> -DCONFIGS=${PROJECT_SOURCE_DIR}/configs
@@ -63,6 +66,17 @@ add_test(NAME cli.user_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/user_input.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_user_input)
 set_tests_properties(cli.user_input PROPERTIES LABELS unit TIMEOUT 120)
+# Every scene in configs/ (and subfolders): a short run round-trips through its resolved scene,
+# restarts on another thread count bit-identically, and sweeps (tests/cli/round_trip.py). The
+# long form runs every scene as shipped to its end: `ctest -L scenes_long`.
+add_test(NAME cli.round_trip
+         COMMAND ${RHEO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/round_trip.py $<TARGET_FILE:rheo>
+                 ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/cli_round_trip)
+set_tests_properties(cli.round_trip PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 1500)
+add_test(NAME cli.every_scene_to_its_end
+         COMMAND ${RHEO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/round_trip.py $<TARGET_FILE:rheo>
+                 ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/cli_every_scene --long)
+set_tests_properties(cli.every_scene_to_its_end PROPERTIES LABELS scenes_long SKIP_RETURN_CODE 77 TIMEOUT 14400)
 add_test(NAME cli.checkpoint_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_restart)
@@ -70,8 +84,6 @@ set_tests_properties(cli.checkpoint_restart PROPERTIES LABELS unit TIMEOUT 300)
 
 # The postprocessing scripts (postprocess/*.py) on a Stefan and a short melt run, about 30 s.
 # Skipped (77) when this Python lacks numpy, matplotlib, vtk or yaml.
-set(RHEO_PYTHON /usr/bin/python3 CACHE FILEPATH
-    "Python with numpy, matplotlib, vtk and yaml for the postprocessing tests")
 add_test(NAME postprocess.scripts
          COMMAND ${RHEO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/postprocess/test_postprocess.py
                  $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/postprocess)

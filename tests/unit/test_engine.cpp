@@ -164,6 +164,25 @@ TEST(Engine, ResultsDoNotDependOnThreadCount) {
   }
 }
 
+// The thread governor changes the thread count between steps while other processes share the
+// cores; a run whose count changes every step ends bit-identical to a run on one thread.
+TEST(Engine, ThreadCountChangedBetweenStepsGivesTheSameResults) {
+  for (const char* name : {"dam_break.yaml", "melt.yaml"}) {
+    const Scene sc = load_scene(test::config(name));
+    auto one = test::run_with_threads(sc, 1, 40);
+    const int before = omp_get_max_threads();
+    auto mixed = make_simulation(sc);
+    mixed->setup();
+    for (int s = 0; s < 40; ++s) {
+      omp_set_num_threads(1 + s % 2);
+      mixed->step();
+    }
+    omp_set_num_threads(before);
+    SCOPED_TRACE(name);
+    expect_identical(one->state().p, mixed->state().p);
+  }
+}
+
 // The lists skip the kernel values of fixed solid particles' own pairs when no effect reads
 // them (Effect::reads_fixed_solid_rows): a dam break's tank rows hold NaN, its fluid rows the
 // kernel's values, and the results are those of a run that computes every row (the effects

@@ -162,14 +162,16 @@ TEST(Scene, LatticeThatDoesNotFitInMemoryIsRefusedAtTheSpacing) {
   const std::string fine = replace(kMinimal, "spacing: 1.0}", "spacing: 1e-5}");
   const auto e = errors_of(fine);
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_EQ(e[0].rfind("scene.yaml:17:36: error: bodies[0].lattice.spacing: the bodies' lattices would make up to 1e+12 "
+  EXPECT_EQ(e[0].rfind("scene.yaml:17:38: error: bodies[0].lattice.spacing: the bodies' lattices would make up to 1e+12 "
                        "particles, needing about ",
                        0),
             0u)
       << e[0];
   EXPECT_NE(e[0].find("of memory; this machine has "), std::string::npos) << e[0];
-  // 1e6 particles (about 1 GB) fit.
-  EXPECT_TRUE(errors_of(replace(kMinimal, "spacing: 1.0}", "spacing: 0.01}")).empty());
+  // 1e6 particles with three spacings per support radius (about 1 GB) fit.
+  const auto fits = errors_of(replace(replace(kMinimal, "spacing: 1.0}", "spacing: 0.01}"), "support_radius: 3.0",
+                                      "support_radius: 0.03"));
+  EXPECT_TRUE(fits.empty()) << fits[0];
 }
 
 // The resolved scene of a scene that leaves every default to the reader reads back as the same
