@@ -164,6 +164,81 @@ TEST(Engine, ResultsDoNotDependOnThreadCount) {
   }
 }
 
+// numerics.lost: a block shot through the open top is removed particle by particle and counted
+// (thermo column lost_particles) while a block at rest runs on; with the default (error) the
+// first particle past the face stops the run, naming it.
+TEST(Engine, ParticlesLeavingThroughAnOpenFaceAreRemovedOrStopTheRun) {
+  const std::string scene = R"(dimension: 2
+domain: {lo: [0, 0], hi: [20, 20], boundary: [periodic, open]}
+kernel: {type: quintic, support_radius: 3.0}
+materials:
+  stuff: {density: 1.0, sound_speed: 1.0}
+bodies:
+  - {material: stuff, shape: {type: box, lo: [0, 0], hi: [5, 5]}, lattice: {type: square, spacing: 1.0}}
+  - material: stuff
+    shape: {type: box, lo: [10, 12], hi: [15, 17]}
+    lattice: {type: square, spacing: 1.0}
+    velocity: [0, 2]
+effects: {continuity: {}, pressure: {}}
+time: {dt: 0.05, steps: 200}
+)";
+  const Scene removing = load_scene_text(scene, "lost.yaml", {"numerics.lost=remove"});
+  auto sim = make_simulation(removing);
+  const std::size_t start = sim->state().p.n_local;
+  sim->setup();
+  std::size_t seen = 0;
+  while (!sim->finished()) {
+    sim->step();
+    EXPECT_GE(sim->lost_particles(), seen);  // counts only up
+    seen = sim->lost_particles();
+    for (std::size_t i = 0; i < sim->state().p.n_local; ++i) EXPECT_LE(sim->state().p.x[i][1], 20.0);
+  }
+  EXPECT_EQ(sim->lost_particles(), 25u);  // the whole moving block, 5 x 5
+  EXPECT_EQ(sim->state().p.n_local, start - 25);
+  const auto d = sim->diagnostics();
+  bool column = false;
+  for (const auto& [name, value] : d)
+    if (name == "lost_particles") column = value == 25.0;
+  EXPECT_TRUE(column);
+
+  const Scene stopping = load_scene_text(scene, "lost.yaml");
+  auto stop = make_simulation(stopping);
+  stop->setup();
+  try {
+    while (!stop->finished()) stop->step();
+    ADD_FAILURE() << "the run went on with a particle outside the domain";
+  } catch (const NumericalFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("left the domain: position y = "), std::string::npos) << e.what();
+  }
+}
+
+// Removing particles removes their bonds on the ends that stay, and keeps the others' bonds.
+TEST(Engine, KeepOwnedDropsTheBondsOfRemovedParticles) {
+  Particles p;
+  p.allocate(Field::bonds);
+  for (int k = 0; k < 4; ++k) p.add(Vec(k, 0, 0), Vec::Zero(), 1.0, 0, Phase::solid, Motion::free);
+  auto bond = [&](std::size_t i, std::size_t j) {
+    for (auto [a, b] : {std::pair{i, j}, std::pair{j, i}}) {
+      BondList& l = p.bonds[a];
+      l.partner[static_cast<std::size_t>(l.count)] = p.id[b];
+      l.rest[static_cast<std::size_t>(l.count++)] = 1.0;
+    }
+  };
+  bond(0, 1);
+  bond(1, 2);
+  bond(2, 3);
+  bond(0, 3);
+  p.keep_owned({0, 2, 3});  // particle 1 (id 1) leaves
+  ASSERT_EQ(p.n_local, 3u);
+  EXPECT_EQ(p.id[1], 2);
+  EXPECT_EQ(p.bonds[0].count, 1);  // 0-3 stays, 0-1 went
+  EXPECT_EQ(p.bonds[0].partner[0], 3);
+  EXPECT_EQ(p.bonds[1].count, 1);  // id 2: 2-3 stays
+  EXPECT_EQ(p.bonds[1].partner[0], 3);
+  EXPECT_EQ(p.bonds[2].count, 2);  // id 3: 3-2 and 3-0
+  EXPECT_EQ(p.bonds[1].find(1), -1);
+}
+
 // The thread governor changes the thread count between steps while other processes share the
 // cores; a run whose count changes every step ends bit-identical to a run on one thread.
 TEST(Engine, ThreadCountChangedBetweenStepsGivesTheSameResults) {
