@@ -14,7 +14,7 @@ find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
 
 set(RHEO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 # std::sqrt need not set errno (the solver never reads it): a bare square-root instruction, and
@@ -48,6 +48,7 @@ add_library(rheo_core
   io/vtk_output.cpp
   io/hdf5_output.cpp
   io/checkpoint.cpp
+  io/fileio.cpp
   io/sweep.cpp
   io/run_output.cpp
 )

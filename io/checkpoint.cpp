@@ -11,6 +11,9 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "io/fileio.hpp"
+#include "io/hdf5_output.hpp"
+
 namespace rheo {
 
 namespace fs = std::filesystem;
@@ -43,7 +46,7 @@ static_assert(sizeof(Vec) == 3 * sizeof(double) && sizeof(Mat) == 9 * sizeof(dou
 class Id {
  public:
   Id(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
-    if (id_ < 0) throw std::runtime_error("HDF5: cannot " + what);
+    if (id_ < 0) throw IoError(hdf5_error_reason() + " (" + what + ")");
   }
   ~Id() { if (id_ >= 0) close_(id_); }
   Id(const Id&) = delete;
@@ -56,7 +59,7 @@ class Id {
 };
 
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+  if (status < 0) throw IoError(hdf5_error_reason() + " (" + what + ")");
 }
 
 void write_array(hid_t loc, const std::string& name, hid_t type, const void* data, hsize_t rows,
@@ -139,23 +142,18 @@ extern "C" herr_t collect_name(hid_t, const char* name, const H5A_info_t*, void*
   return 0;
 }
 
-void sync_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Particles& p_const, const Checkpoint& c) {
   static QuietHdf5 quiet;
   // for_each_field is non-const (it serves reordering too); writing only reads.
   auto& p = const_cast<Particles&>(p_const);
+  test_hooks::before_write(path);
   const std::string tmp = path + ".tmp";
-  {
-    Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + tmp);
+  hid_t file = -1;
+  try {
+    file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file < 0) throw IoError(hdf5_error_reason() + " (create " + tmp + ")");
     {
       Id root(H5Gopen2(file, "/", H5P_DEFAULT), H5Gclose, "open /");
       write_text(root, "format", kFormat);
@@ -211,11 +209,24 @@ void write_checkpoint(const std::string& path, const Particles& p_const, const C
       write_attribute<std::int64_t>(g, "checkpoints", c.output.checkpoints);
       write_array(g, "frame_times", H5T_NATIVE_DOUBLE, c.output.frame_times.data(), c.output.frame_times.size(), 1);
     }
+    // Closing flushes the cached metadata: a full disk may first show here.
+    const hid_t f = file;
+    file = -1;
+    if (H5Fclose(f) < 0) throw IoError(hdf5_error_reason() + " (close)");
+    // On disk before the rename, so the new name never points at data a power cut could lose.
+    sync_path(tmp);
+  } catch (const std::exception& e) {
+    if (file >= 0) H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw IoError("cannot write " + path + ": " + e.what());
   }
-  sync_file(tmp);
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  try {
+    rename_file(tmp, path);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  sync_path(fs::path(path).parent_path());
 }
 
 Checkpoint read_checkpoint(const std::string& path) {

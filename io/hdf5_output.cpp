@@ -8,14 +8,29 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "io/fileio.hpp"
 #include "io/vtk_output.hpp"
 
 namespace rheo {
 
 namespace {
 
+// Throws the reason of the HDF5 call that just failed; write_h5_frame() adds the file name.
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+  if (status < 0) throw IoError(hdf5_error_reason() + " (" + what + ")");
+}
+
+extern "C" herr_t find_system_message(unsigned, const H5E_error2_t* e, void* out) {
+  // The sec2 driver's description carries the system's message: "..., error message = '...', ...".
+  static const std::string key = "error message = '";
+  auto& reason = *static_cast<std::string*>(out);
+  const std::string desc = e->desc ? e->desc : "";
+  const auto at = desc.find(key);
+  if (reason.empty() && at != std::string::npos) {
+    const auto end = desc.find('\'', at + key.size());
+    reason = desc.substr(at + key.size(), end == std::string::npos ? std::string::npos : end - at - key.size());
+  }
+  return 0;
 }
 
 void write_dataset(hid_t file, const std::string& name, hid_t type, const void* data, hsize_t rows, hsize_t cols) {
@@ -37,12 +52,28 @@ std::string data_item(const std::string& file, const std::string& set, std::size
 
 }  // namespace
 
+std::string hdf5_error_reason() {
+  std::string reason;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, find_system_message, &reason);
+  if (reason.empty()) {
+    // No system call failed: the innermost HDF5 description says what did.
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD,
+             [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
+               if (n == 0 && e->desc) *static_cast<std::string*>(out) = std::string("HDF5: ") + e->desc;
+               return 0;
+             },
+             &reason);
+  }
+  return reason.empty() ? "HDF5 error" : reason;
+}
+
 void write_h5_frame(const std::string& path, const Particles& p, const std::vector<std::string>& fields,
                     double time, const std::vector<Material>* materials) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  test_hooks::before_write(path);
   const std::string tmp = path + ".tmp";
   const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error("cannot create " + tmp);
+  if (file < 0) throw IoError("cannot write " + path + ": " + hdf5_error_reason());
   try {
     const std::size_t n = p.n_local;
     write_dataset(file, "position", H5T_NATIVE_DOUBLE, p.x.data(), n, 3);
@@ -56,15 +87,24 @@ void write_h5_frame(const std::string& path, const Particles& p, const std::vect
     }
     const hid_t space = H5Screate(H5S_SCALAR);
     const hid_t attr = H5Acreate2(file, "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-    check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "write the time");
-    H5Aclose(attr);
+    const herr_t written = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_DOUBLE, &time);
+    const std::string reason = written < 0 ? hdf5_error_reason() : "";
+    if (attr >= 0) H5Aclose(attr);
     H5Sclose(space);
+    if (written < 0) throw IoError(reason + " (write the time)");
+    // Closing flushes the cached metadata: a full disk may first show here.
+    if (H5Fclose(file) < 0) throw IoError(hdf5_error_reason() + " (close)");
+  } catch (const IoError& e) {
+    H5Fclose(file);  // fails harmlessly when the close above already released it
+    std::remove(tmp.c_str());
+    throw IoError("cannot write " + path + ": " + e.what());
+  }
+  try {
+    rename_file(tmp, path);
   } catch (...) {
-    H5Fclose(file);
+    std::remove(tmp.c_str());
     throw;
   }
-  H5Fclose(file);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
 }
 
 void XdmfIndex::add(const std::string& dir, double time, const std::string& relative_file) {
@@ -123,16 +163,11 @@ void XdmfIndex::restore(const std::string& dir, const std::vector<double>& times
 }
 
 void XdmfIndex::write() const {
-  const std::string tmp = path_ + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-        << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const auto& g : grids_) out << g << '\n';
-    out << "</Grid>\n</Domain>\n</Xdmf>\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path_.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  std::string out = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+                    "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& g : grids_) out += g + '\n';
+  out += "</Grid>\n</Domain>\n</Xdmf>\n";
+  write_atomically(path_, out);
 }
 
 }  // namespace rheo

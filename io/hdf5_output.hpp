@@ -12,9 +12,14 @@
 
 namespace rheo {
 
-// Writes the owned particles with the named fields (temporary file, then rename).
+// Writes the owned particles with the named fields (temporary file, then rename). Throws
+// IoError naming the file and the reason (e.g. "No space left on device").
 void write_h5_frame(const std::string& path, const Particles& p, const std::vector<std::string>& fields,
                     double time, const std::vector<Material>* materials = nullptr);
+
+// Why the HDF5 call that just failed did: the system's message when a system call failed
+// (e.g. "No space left on device"), else HDF5's innermost description.
+std::string hdf5_error_reason();
 
 class XdmfIndex {
  public:

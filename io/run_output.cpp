@@ -1,19 +1,25 @@
 #include "io/run_output.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <omp.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <iostream>
 #include <map>
 #include <sstream>
 
 #include "io/checkpoint.hpp"
+#include "io/fileio.hpp"
 #include "io/hdf5_output.hpp"
 #include "io/vtk_output.hpp"
 #include "solver/registry.hpp"
@@ -63,64 +69,122 @@ const char* signal_name(int s) {
 }
 
 // ---- files -----------------------------------------------------------------------------------
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
+// log.txt: every line is written to the file (whole, or not at all: AppendFile) before the
+// terminal sees it; a failed write throws IoError naming the file.
 class Log {
  public:
-  Log(const std::string& path, bool quiet, bool append)
-      : file_(path, append ? std::ios::app : std::ios::trunc), quiet_(quiet) {}
+  Log(const fs::path& path, bool quiet, bool append) : file_(path, append), quiet_(quiet) {}
   void line(const std::string& s) {
-    file_ << s << '\n';
-    file_.flush();
+    file_.append(s + '\n');
     if (!quiet_) std::cout << s << '\n' << std::flush;
   }
 
  private:
-  std::ofstream file_;
+  AppendFile file_;
   bool quiet_;
 };
 
+// thermo.csv: the header once (an empty or new file gets it), then one whole row per call.
 class Thermo {
  public:
-  Thermo(const std::string& path, bool append)
-      : out_(path, append ? std::ios::app : std::ios::trunc), header_(append) {}
+  Thermo(const fs::path& path, bool append)
+      : out_(path, append), header_(append && fs::exists(path) && fs::file_size(path) > 0) {}
   void row(const Diagnostics& d) {
+    std::string text;
     if (!header_) {
-      for (std::size_t k = 0; k < d.size(); ++k) out_ << (k ? "," : "") << d[k].first;
-      out_ << '\n';
-      header_ = true;
+      for (std::size_t k = 0; k < d.size(); ++k) text += (k ? "," : "") + d[k].first;
+      text += '\n';
     }
-    for (std::size_t k = 0; k < d.size(); ++k) out_ << (k ? "," : "") << fmt::format("{:.17g}", d[k].second);
-    out_ << '\n';
-    out_.flush();
+    for (std::size_t k = 0; k < d.size(); ++k) text += (k ? "," : "") + fmt::format("{:.17g}", d[k].second);
+    text += '\n';
+    out_.append(text);
+    header_ = true;
   }
 
  private:
-  std::ofstream out_;
+  AppendFile out_;
   bool header_;
 };
 
-// Keeps the header and the rows up to `step` (a restarted run rewrites what came after).
+// Keeps the header and the complete rows up to `step` (a restarted run rewrites what came
+// after). Reading stops at the first line that is not a whole row with a step number, so a
+// torn last line can never survive.
 void truncate_thermo(const fs::path& path, std::int64_t step) {
-  std::ifstream in(path);
-  std::string line, kept;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (!header && std::stoll(line.substr(0, line.find(','))) > step) break;
-    kept += line + '\n';
-    header = false;
-  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   in.close();
+  std::string kept;
+  std::size_t at = 0;
+  for (bool header = true;; header = false) {
+    const auto end = text.find('\n', at);
+    if (end == std::string::npos) break;  // no newline: a torn line
+    const std::string line = text.substr(at, end - at);
+    if (!header) {
+      const auto comma = line.find(',');
+      const std::string digits = line.substr(0, comma);
+      if (comma == std::string::npos || digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoll(digits) > step)
+        break;
+    }
+    kept += line + '\n';
+    at = end + 1;
+  }
   write_atomically(path, kept);
 }
+
+// An advisory lock (flock) on OUTDIR/.lock, held from before the run touches the folder until
+// the process ends. The kernel drops it when the process dies, by kill -9 too, so a dead run
+// never blocks its restart, and a live one is never written over by a second run. The file
+// holds the holder's pid for the message; it is left in place (removing it would let a second
+// run lock a new file while the first still holds the old one).
+class RunLock {
+ public:
+  RunLock() = default;
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  ~RunLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  // Takes the lock, creating the folder and the lock file when `create`; without it, a folder
+  // or lock file that does not exist yet is left alone (no run can hold it). Throws InputError
+  // when another process holds the lock; `hint` says what to do then.
+  void acquire(const fs::path& dir, bool create, const std::string& hint) {
+    if (fd_ >= 0) return;
+    const fs::path file = dir / ".lock";
+    if (!create && !fs::exists(file)) return;
+    if (create) fs::create_directories(dir);
+    const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) throw_io("open", file, errno);
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      if (err != EWOULDBLOCK) {
+        // A file system without locks (some network mounts): run unprotected rather than not at all.
+        std::cerr << "warning: cannot lock " << file.string() << ": " << std::strerror(err)
+                  << "; nothing stops a second run from writing into " << dir.string() << "\n";
+        ::close(fd);
+        return;
+      }
+      char buf[32] = {};
+      const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+      ::close(fd);
+      std::string pid = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "";
+      while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+      throw InputError(dir.string() + ": error: a run is in progress in this folder (" +
+                       (pid.empty() ? "another process" : "pid " + pid) + " holds " + file.string() + "); " + hint +
+                       "\n");
+    }
+    fd_ = fd;
+    // The pid is for messages only: a full disk that refuses it does not stop the run.
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) { /* see above */ }
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+const char* const kRunHint = "wait for it to end, or choose another folder with -o";
+const char* const kRestartHint = "restart it once that run has stopped";
 
 std::string frame_file(std::int64_t k, const char* stem, const char* ext) {
   return fmt::format("frames/{}_{:06d}.{}", stem, k, ext);
@@ -147,7 +211,23 @@ void prepare_outdir(const fs::path& out, bool force, bool dry_run) {
                      "` or overwrite it with --force\n");
   }
   if (!dry_run)
-    for (const auto& f : run_files()) fs::remove_all(out / f);
+    for (const auto& f : run_files()) {
+      fs::remove_all(out / f);
+      fs::remove(out / (f + ".tmp"));
+    }
+}
+
+// Removes the temporary files of writes a dead run did not finish (frames, checkpoints,
+// indices, status): their names end in .tmp, and the run holding the lock is the only writer.
+void remove_temporaries(const fs::path& out) {
+  for (const auto& f : run_files()) fs::remove(out / (f + ".tmp"));
+  for (const char* sub : {"frames", "checkpoints"}) {
+    if (!fs::is_directory(out / sub)) continue;
+    std::vector<fs::path> tmp;
+    for (const auto& e : fs::directory_iterator(out / sub))
+      if (e.path().extension() == ".tmp") tmp.push_back(e.path());
+    for (const auto& t : tmp) fs::remove(t);
+  }
 }
 
 // Removes frames numbered `from` or later (written after the checkpoint a run continues from).
@@ -248,13 +328,14 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
           const std::string& from_path) {
   State& st = sim.state();
   const bool resumed = from != nullptr;
+  if (resumed) remove_temporaries(out);
   fs::create_directories(out / "frames");
   write_atomically(out / "scene.resolved.yaml",
                    "# " + sc.path + " with every default filled in and every --set applied\n" + yaml_text(sc.resolved) + "\n");
   write_atomically(out / "status", "running\n");
   if (resumed) truncate_thermo(out / "thermo.csv", from->run.step);
-  Log log((out / "log.txt").string(), opt.quiet, resumed);
-  Thermo thermo((out / "thermo.csv").string(), resumed && fs::exists(out / "thermo.csv"));
+  Log log(out / "log.txt", opt.quiet, resumed);
+  Thermo thermo(out / "thermo.csv", resumed);
   PvdIndex pvd((out / "particles.pvd").string());
   PvdIndex bond_pvd((out / "bonds.pvd").string());
   XdmfIndex xmf((out / "particles.xmf").string());
@@ -433,6 +514,21 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
                          sim.last_good_time(), (out / file).string()));
     write_atomically(out / "status", "failed\n");
     return kExitNumerical;
+  } catch (const IoError& ex) {
+    // Best effort: on a full disk these fail too, and the error that stopped the run is the one
+    // main() reports. The last complete checkpoint is untouched (a checkpoint is renamed into
+    // place only once whole), so `rheo run --restart` continues from it once there is space.
+    progress.clear();
+    try {
+      log.line(fmt::format("error: {}; continue from the last checkpoint with: rheo run --restart {}", ex.what(),
+                           out.string()));
+    } catch (const IoError&) {
+    }
+    try {
+      write_atomically(out / "status", "error\n");
+    } catch (const IoError&) {
+    }
+    throw;
   }
 
   const double elapsed = seconds_since(wall_start);
@@ -507,16 +603,23 @@ void describe_scene(const Scene& sc, std::ostream& out) {
 int run_scene(const Scene& sc, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const fs::path out(opt.outdir);
+  // A folder that a live run holds is refused before anything else, --force or not.
+  RunLock lock;
+  lock.acquire(out, /*create=*/false, kRunHint);
   prepare_outdir(out, opt.force, /*dry_run=*/true);
   // Set up before anything is written: input problems that only set-up sees (a particle with
   // more bonds than a list holds) are refused with nothing on disk.
   auto sim = make_simulation(sc);
   sim->setup();
+  lock.acquire(out, /*create=*/true, kRunHint);
   prepare_outdir(out, opt.force, /*dry_run=*/false);
   return drive(sc, opt, out, *sim, nullptr, "");
 }
 
 int restart_run(const std::string& run_dir, const std::vector<std::string>& overrides, RunOptions opt) {
+  // Held before the checkpoints are even read: a live run may be writing the next one.
+  RunLock lock;
+  lock.acquire(run_dir, /*create=*/fs::is_directory(run_dir), kRestartHint);
   const auto files = list_checkpoints(run_dir);
   if (files.empty())
     throw InputError(run_dir + ": error: no checkpoint to restart from (" +

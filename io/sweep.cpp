@@ -125,8 +125,8 @@ void write_summary(const SweepSpec& spec, const fs::path& out, const std::vector
   for (const Case& c : cases) {
     std::string status = read_line(c.dir / "status");
     int code = c.exit_code;
-    if (code < 0) code = status == "finished" ? 0 : status == "failed" ? 3 : status == "interrupted" ? 1 : -1;
-    if (status != "finished" && status != "failed") status = status == "interrupted" ? "interrupted" : (c.exit_code > 0 ? "failed" : "pending");
+    if (code < 0) code = status == "finished" ? 0 : status == "failed" ? 3 : status == "interrupted" || status == "error" ? 1 : -1;
+    if (status != "finished" && status != "failed") status = status == "interrupted" || status == "error" ? status : (c.exit_code > 0 ? "failed" : "pending");
     text += csv_field(c.name) + "," + csv_field(c.dir.string());
     for (const auto& v : c.values) text += "," + csv_field(v);
     text += "," + status + "," + (code >= 0 ? std::to_string(code) : std::string()) + "," + wall_seconds(c.dir);
@@ -153,7 +153,7 @@ std::string shell_quote(const std::string& s) {
 std::vector<std::string> case_command(const SweepOptions& o, const Case& c, int threads) {
   const std::string status = read_line(c.dir / "status");
   std::vector<std::string> args = {o.program, "run"};
-  if (status == "interrupted" && fs::is_directory(c.dir / "checkpoints")) {
+  if ((status == "interrupted" || status == "error") && fs::is_directory(c.dir / "checkpoints")) {
     args.insert(args.end(), {"--restart", c.dir.string()});
   } else {
     args.insert(args.end(), {(c.dir / "scene.yaml").string(), "-o", c.dir.string(), "--force"});
@@ -314,9 +314,9 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
       f << " )\n"
         << "case_dir=" << shell_quote(abs.string()) << "/${cases[$SLURM_ARRAY_TASK_ID]}\n"
         << "threads=${SLURM_CPUS_PER_TASK:-" << threads << "}\n"
-        << "if [ \"$(cat \"$case_dir/status\" 2>/dev/null)\" = interrupted ]; then\n"
-        << "  exec " << shell_quote(o.program) << " run --restart \"$case_dir\" -q --threads \"$threads\"\n"
-        << "fi\n"
+        << "case \"$(cat \"$case_dir/status\" 2>/dev/null)\" in interrupted|error)\n"
+        << "  exec " << shell_quote(o.program) << " run --restart \"$case_dir\" -q --threads \"$threads\" ;;\n"
+        << "esac\n"
         << "exec " << shell_quote(o.program) << " run \"$case_dir/scene.yaml\" -o \"$case_dir\" --force -q --threads \"$threads\"\n";
       f.close();
       fs::permissions(out / "slurm.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,

@@ -11,6 +11,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkErrorCode.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
@@ -21,6 +22,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/fileio.hpp"
+
 namespace rheo {
 
 namespace {
@@ -29,23 +32,24 @@ bool wants(const std::vector<std::string>& f, const char* name) {
   return std::find(f.begin(), f.end(), name) != f.end();
 }
 
-// Adds the time, writes binary zlib-compressed XML to a temporary name and renames it, so a
-// reader never sees half a frame.
+// Adds the time and writes binary zlib-compressed XML: VTK renders the file into memory and
+// write_atomically() puts it on disk (temporary name, then rename), so a reader never sees half
+// a frame and a failed write reports the system's reason (ENOSPC, EFBIG) naming the file.
 void write_grid(const std::string& path, vtkUnstructuredGrid* grid, double time) {
   vtkNew<vtkDoubleArray> t;
   t->SetName("TimeValue");
   t->SetNumberOfTuples(1);
   t->SetValue(0, time);
   grid->GetFieldData()->AddArray(t);
-  const std::string tmp = path + ".tmp";
   vtkNew<vtkXMLUnstructuredGridWriter> w;
-  w->SetFileName(tmp.c_str());
+  w->WriteToOutputStringOn();
   w->SetInputData(grid);
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();  // raw binary
   w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw std::runtime_error("cannot write " + path);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  if (w->Write() != 1)
+    throw IoError("cannot write " + path + ": VTK: " + vtkErrorCode::GetStringFromErrorCode(w->GetErrorCode()));
+  write_atomically(path, w->GetOutputString());
 }
 
 }  // namespace
@@ -183,19 +187,15 @@ void PvdIndex::assign(std::vector<std::pair<double, std::string>> entries) {
 }
 
 void PvdIndex::write() const {
-  const std::string tmp = path_ + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "  <Collection>\n";
-    out << std::setprecision(17);
-    for (const auto& [t, f] : entries_)
-      out << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
-    out << "  </Collection>\n</VTKFile>\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path_.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  out << std::setprecision(17);
+  for (const auto& [t, f] : entries_)
+    out << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
+  out << "  </Collection>\n</VTKFile>\n";
+  write_atomically(path_, out.str());
 }
 
 }  // namespace rheo

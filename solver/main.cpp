@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -16,6 +17,9 @@ constexpr int kMaxThreads = 4096;
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported naming the
+  // file, instead of killing the process with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"rheo: mixed-phase SPH in the RHEO style"};
   app.require_subcommand(1);
 
