@@ -15,6 +15,13 @@ namespace rheo {
 
 namespace {
 
+// A file whose close failed (its flush hit a full disk) stays in HDF5's list of open files in a
+// broken state, and the library's clean-up at exit crashes on it (HDF5 1.10: SIGSEGV in
+// H5F__close_cb). That clean-up is skipped: the writers close every file themselves, and the
+// end of the process releases the rest. It has to be said before the first HDF5 call, hence
+// at static initialisation (no static initialiser calls HDF5).
+const bool g_no_hdf5_atexit = (H5dont_atexit(), true);
+
 // Throws the reason of the HDF5 call that just failed; write_h5_frame() adds the file name.
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw IoError(hdf5_error_reason() + " (" + what + ")");

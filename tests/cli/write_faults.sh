@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# Faults while writing, and the folder lock, end to end:
+#   1. the disk fills up during a frame write and during a checkpoint write: the run ends with
+#      exit code 1 and "error: cannot write FILE: <reason>" naming the file; the checkpoints
+#      already there are untouched and no temporary file is left; once there is space again
+#      `rheo run --restart` ends byte-identical to an uninterrupted run. The disk is a small
+#      tmpfs where this process may mount one (root); elsewhere a file-size limit set on the
+#      running process (prlimit; rheo ignores SIGXFSZ, so the write fails with EFBIG);
+#   2. a death halfway through a frame write (RHEO_TEST_DIE_IN_WRITE) leaves only a .tmp file;
+#      the restart removes it and ends byte-identical;
+#   3. while a run is in progress, a second `rheo run` into its folder (with --force too) and a
+#      `rheo run --restart` of it are refused with exit code 2 and a message naming the folder
+#      and the holder's pid, and the running run's files are untouched; after kill -9 of that
+#      run the restart is accepted at once.
+# The run stops itself at a chosen file (RHEO_TEST_STOP_BEFORE, SIGSTOP) so that each fault
+# lands at a known state; the script waits for states, never for a fixed time.
+# Usage: write_faults.sh RHEO CONFIGS WORKDIR
+set -uo pipefail
+rheo="$1"; configs="$2"; work="$3"
+cleanup() { mountpoint -q "$work/disk" 2> /dev/null && umount "$work/disk"; }
+cleanup
+rm -rf "$work"; mkdir -p "$work/disk"; cd "$work"
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# WRITE_FAULTS_DISK=fsize forces the fallback (to test it where a mount would work).
+if [ "${WRITE_FAULTS_DISK:-}" != fsize ] && mount -t tmpfs -o size=16m rheo-write-faults disk 2> /dev/null; then
+  mode=tmpfs
+  echo "full disk: a 16 MB tmpfs"
+elif command -v prlimit > /dev/null; then
+  mode=fsize
+  echo "full disk: cannot mount a tmpfs here; a file-size limit (prlimit --fsize) instead"
+else
+  echo "SKIP: neither a tmpfs mount nor prlimit is available"; exit 77
+fi
+
+same() {  # same A B: every frame, thermo.csv and the index identical, nothing else in frames/
+  local a="$1" b="$2" n=0
+  for f in "$a"/frames/*; do
+    cmp -s "$f" "$b/frames/$(basename "$f")" || fail "$(basename "$f") differs between $a and $b"
+    n=$((n + 1))
+  done
+  [ "$(ls "$a/frames" | wc -l)" = "$(ls "$b/frames" | wc -l)" ] || fail "frame files differ: $(ls "$b/frames")"
+  cmp -s "$a/thermo.csv" "$b/thermo.csv" || fail "thermo.csv differs between $a and $b"
+  cmp -s "$a/particles.pvd" "$b/particles.pvd" || fail "particles.pvd differs between $a and $b"
+  echo "  identical: $n frames, thermo.csv ($(wc -l < "$a/thermo.csv") lines), particles.pvd"
+}
+
+state() { awk '{print $3}' "/proc/$1/stat" 2> /dev/null; }
+wait_stopped() {  # wait_stopped PID: until the run has stopped itself at its hook
+  while [ "$(state "$1")" != T ]; do
+    kill -0 "$1" 2> /dev/null || return 1
+    sleep 0.02
+  done
+}
+digest() { (cd "$1" && find . -type f ! -name .lock -print0 | sort -z | xargs -0 md5sum); }
+
+# 200 dam-break steps, a frame every 20 (11 frames), a checkpoint every 3 time units (steps 41,
+# 82, 123, 164), one thread.
+opts=(--set time.steps=200 --set output.every_steps=20 --set output.checkpoint.every_time=3
+      --set output.checkpoint.every_wall=0 --threads 1 -q)
+"$rheo" run "$configs/dam_break.yaml" -o ref "${opts[@]}" || fail "reference run"
+
+# full NAME FILE KB: stops the run before it writes FILE, leaves KB kilobytes for it, goes on.
+full() {
+  local name="$1" file="$2" kb="$3" dir="disk/$1"
+  echo "== the disk fills up while writing $file"
+  RHEO_TEST_STOP_BEFORE="$file" "$rheo" run "$configs/dam_break.yaml" -o "$dir" "${opts[@]}" 2> "$name.err" &
+  local pid=$!
+  wait_stopped $pid || fail "$name: the run ended before the hook: $(cat "$name.err")"
+  local before
+  before=$(cd "$dir/checkpoints" && md5sum *.h5)
+  if [ $mode = tmpfs ]; then
+    local avail
+    avail=$(df -k --output=avail disk | tail -1)
+    head -c $(((avail - kb) * 1024)) /dev/zero > disk/fill || fail "cannot fill the tmpfs"
+  else
+    prlimit --pid $pid --fsize=$((kb * 1024)): || fail "prlimit"
+  fi
+  kill -CONT $pid
+  wait $pid
+  local rc=$?
+  [ $rc = 1 ] || fail "$name: expected exit code 1, got $rc: $(cat "$name.err")"
+  grep -Eq "^error: cannot write $dir/$file: (No space left on device|File too large)" "$name.err" \
+    || fail "$name: message: $(cat "$name.err")"
+  echo "  exit $rc: $(cat "$name.err")"
+  [ "$(cd "$dir/checkpoints" && md5sum *.h5)" = "$before" ] || fail "$name: the checkpoints changed"
+  [ -z "$(find "$dir" -name '*.tmp')" ] || fail "$name: temporary files left: $(find "$dir" -name '*.tmp')"
+  rm -f disk/fill
+  "$rheo" run --restart "$dir" -q 2> "$name.restart.err" || fail "$name: restart: $(cat "$name.restart.err")"
+  [ "$(cat "$dir/status")" = finished ] || fail "$name: status after the restart"
+  echo "  $(grep '^restart: from' "$dir/log.txt")"
+  same ref "$dir"
+}
+full frame frames/particles_000005.vtu 32             # a frame is about 100 kB
+full checkpoint checkpoints/checkpoint_000000000123.h5 256  # a checkpoint is about 790 kB
+
+echo "== death halfway through a frame write"
+RHEO_TEST_DIE_IN_WRITE=particles_000007.vtu "$rheo" run "$configs/dam_break.yaml" -o die "${opts[@]}"
+rc=$?
+[ $rc = 137 ] || fail "expected the test hook to die with 137, got $rc"
+[ -f die/frames/particles_000007.vtu.tmp ] || fail "no partial frame left by the dying write"
+[ ! -e die/frames/particles_000007.vtu ] || fail "the partial frame took the frame's name"
+grep -q 'particles_000006.vtu' die/particles.pvd && ! grep -q 'particles_000007' die/particles.pvd \
+  || fail "the index should end at frame 6"
+"$rheo" run --restart die -q || fail "restart after a death in a frame write"
+same ref die
+
+echo "== a folder a run holds is refused"
+RHEO_TEST_STOP_BEFORE=particles_000004.vtu "$rheo" run "$configs/dam_break.yaml" -o held "${opts[@]}" &
+pid=$!
+wait_stopped $pid || fail "the held run ended before its hook"
+before=$(digest held)
+for args in "$configs/dam_break.yaml -o held" "$configs/dam_break.yaml -o held --force" "--restart held"; do
+  # shellcheck disable=SC2086
+  "$rheo" run $args -q 2> second.err
+  rc=$?
+  [ $rc = 2 ] || fail "rheo run $args: expected exit code 2, got $rc"
+  grep -q "^held: error: a run is in progress in this folder (pid $pid holds held/.lock)" second.err \
+    || fail "rheo run $args: message: $(cat second.err)"
+  echo "  rheo run $args: exit $rc: $(cat second.err)"
+done
+[ "$(digest held)" = "$before" ] || fail "the refused runs changed the held run's files"
+kill -9 $pid
+wait $pid 2> /dev/null
+"$rheo" run --restart held -q 2> held.err || fail "restart after kill -9 of the holder: $(cat held.err)"
+same ref held
+echo "  after kill -9 the restart was accepted and finished"
+echo PASS
