@@ -2,9 +2,11 @@
 # Sets everything up (Debian packages, build) and runs the default test suite:
 # unit, command-line, ParaView, validation and stability (short form) tests (about 6.5 minutes on 2 cores after
 # the build). The long stability forms (label stability_long) and checks that do
-# not pass yet (label validation_open) and the PySPH side-by-side check (label benchmark) are left out: ctest -L validation_open.
+# not pass yet (label validation_open), the PySPH side-by-side check (label benchmark) and the
+# long forms of the round-trip (label scenes_long) and kill -9 (label kill_long) tests are left
+# out: ctest -L validation_open, ctest -L kill_long.
 # Usage: scripts/test.sh [extra ctest arguments]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
-ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark|scenes_long' "$@"
+ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark|scenes_long|kill_long' "$@"

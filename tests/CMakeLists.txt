@@ -81,6 +81,22 @@ add_test(NAME cli.checkpoint_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_restart)
 set_tests_properties(cli.checkpoint_restart PROPERTIES LABELS unit TIMEOUT 300)
+# A full disk during a frame and a checkpoint write, a death inside a frame write, and the
+# folder lock (a second run or restart into a live run's folder is refused), about 10 s.
+add_test(NAME cli.write_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_faults.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_write_faults)
+set_tests_properties(cli.write_faults PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+# kill -9 at random moments (seeded) and --restart until the run finishes, byte-identical to an
+# uninterrupted run: 6 kills in the default run (about 10 s), 40 under label kill_long (about 1 min).
+add_test(NAME cli.kill_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_restart.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_kill_restart 6 1)
+set_tests_properties(cli.kill_restart PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME cli.kill_restart_long
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_restart.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_kill_restart_long 40 7)
+set_tests_properties(cli.kill_restart_long PROPERTIES LABELS kill_long TIMEOUT 1800)
 
 # The postprocessing scripts (postprocess/*.py) on a Stefan and a short melt run, about 30 s.
 # Skipped (77) when this Python lacks numpy, matplotlib, vtk or yaml.
