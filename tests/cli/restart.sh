@@ -8,9 +8,16 @@
 #   3. SIGTERM writes a checkpoint at the next step boundary, exits 1 with status
 #      'interrupted', and the restart is bit-identical; SIGUSR1 checkpoints and goes on;
 #   4. an uninterrupted run refuses to overwrite a finished one without --force.
+# The moments are states, not times: the run stops itself before writing a chosen frame
+# (RHEO_TEST_STOP_BEFORE, SIGSTOP), the script acts (a signal, kill -9) and continues it
+# (SIGCONT), and it waits for log lines, so nothing depends on the machine's speed or load.
 # Usage: restart.sh RHEO CONFIGS WORKDIR
 set -uo pipefail
 rheo="$1"; configs="$2"; work="$3"
+# Two OpenMP threads that spin while they wait for each other take many times longer on cores
+# shared with other jobs (dam break, 300 steps, load 9 on 2 cores: 9.6 s spinning, 0.9 s
+# passive); the results do not depend on it.
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -26,33 +33,41 @@ same() {  # same A B: every frame, thermo.csv and the index identical
   echo "  identical: $n frame files, thermo.csv ($(wc -l < "$a/thermo.csv") lines), particles.pvd"
 }
 
-wait_for_checkpoint() {  # wait_for_checkpoint DIR PID
-  for _ in $(seq 1 600); do
-    ls "$1"/checkpoints/*.h5 > /dev/null 2>&1 && return 0
-    kill -0 "$2" 2> /dev/null || return 1
-    sleep 0.05
+state() { awk '{print $3}' "/proc/$1/stat" 2> /dev/null; }
+wait_stopped() {  # wait_stopped PID: until the run has stopped itself at its hook
+  while [ "$(state "$1")" != T ]; do
+    kill -0 "$1" 2> /dev/null || return 1
+    sleep 0.02
   done
-  return 1
+}
+wait_log() {  # wait_log DIR PID REGEX: until DIR/log.txt has a line matching REGEX
+  until grep -q "$3" "$1/log.txt" 2> /dev/null; do
+    kill -0 "$2" 2> /dev/null || return 1
+    sleep 0.02
+  done
 }
 
 for scene in dam_break taylor_green melt; do
   echo "== $scene"
-  # Long enough that the run is still going 0.3 s after its first checkpoint (at 0.3 s wall),
-  # with a margin of about 3: on 2 threads here the dam break runs up to about 2500 steps/s,
-  # Taylor-Green about 1000 and the melt about 250.
-  case $scene in dam_break) steps=8000 ;; taylor_green) steps=3000 ;; *) steps=800 ;; esac
+  case $scene in dam_break) steps=1000 ;; taylor_green) steps=600 ;; *) steps=200 ;; esac
   opts=(--set time.steps=$steps --set output.every_steps=$((steps / 10)) --set output.checkpoint.every_time=-1
-        --set output.checkpoint.every_wall=0.3 --threads 2 -q)
+        --set output.checkpoint.every_wall=0 --threads 2 -q)
   "$rheo" run "$configs/$scene.yaml" -o "$scene.ref" "${opts[@]}" || fail "$scene reference run"
 
-  # 1. kill -9 after the first checkpoint, then restart
-  "$rheo" run "$configs/$scene.yaml" -o "$scene.kill" "${opts[@]}" &
+  # 1. a checkpoint at frame 3 (SIGUSR1 while stopped there), kill -9 before frame 6, restart:
+  #    frames 4 and 5, written after the checkpoint, are removed and written again.
+  RHEO_TEST_STOP_BEFORE=particles_000003.vtu,particles_000006.vtu \
+    "$rheo" run "$configs/$scene.yaml" -o "$scene.kill" "${opts[@]}" &
   pid=$!
-  wait_for_checkpoint "$scene.kill" $pid || fail "$scene: no checkpoint appeared"
-  sleep 0.3
-  kill -9 $pid 2> /dev/null
+  wait_stopped $pid || fail "$scene: the run ended before frame 3"
+  kill -USR1 $pid
+  kill -CONT $pid
+  wait_log "$scene.kill" $pid "SIGUSR1)" || fail "$scene: no checkpoint after SIGUSR1"
+  wait_stopped $pid || fail "$scene: the run ended before frame 6"
+  kill -9 $pid
   wait $pid 2> /dev/null
-  [ "$(cat "$scene.kill/status")" = running ] || fail "$scene: the run had finished before kill -9"
+  [ "$(cat "$scene.kill/status")" = running ] || fail "$scene: status $(cat "$scene.kill/status") after kill -9"
+  [ -f "$scene.kill/frames/particles_000005.vtu" ] || fail "$scene: no frame after the checkpoint to rewrite"
   "$rheo" run --restart "$scene.kill" -q || fail "$scene: restart after kill -9"
   grep -q "^restart: from" "$scene.kill/log.txt" || fail "$scene: the log does not show the restart"
   [ "$(cat "$scene.kill/status")" = finished ] || fail "$scene: status after restart"
@@ -75,16 +90,20 @@ same die.ref die
 echo "  the partial write left $(basename "$second") in place and the restart used it"
 
 echo "== SIGTERM and SIGUSR1"
-# Still running 1.5 s after the start on a fast day (about 2500 dam-break steps/s on 2 threads).
-opts=(--set time.steps=10000 --set output.every_steps=1000 --set output.checkpoint.every_time=-1
+# SIGUSR1 while stopped before frame 3 (a checkpoint, and the run goes on), SIGTERM while stopped
+# before frame 6 (a checkpoint, exit code 1, status 'interrupted').
+opts=(--set time.steps=1000 --set output.every_steps=100 --set output.checkpoint.every_time=-1
       --set output.checkpoint.every_wall=0 --threads 2 -q)
 "$rheo" run "$configs/dam_break.yaml" -o term.ref "${opts[@]}" || fail "reference run"
-"$rheo" run "$configs/dam_break.yaml" -o term "${opts[@]}" &
+RHEO_TEST_STOP_BEFORE=particles_000003.vtu,particles_000006.vtu "$rheo" run "$configs/dam_break.yaml" -o term "${opts[@]}" &
 pid=$!
-sleep 1
+wait_stopped $pid || fail "the run ended before frame 3"
 kill -USR1 $pid
-sleep 0.5
+kill -CONT $pid
+wait_log term $pid "SIGUSR1)" || fail "SIGUSR1 wrote no checkpoint"
+wait_stopped $pid || fail "SIGUSR1 stopped the run"
 kill -TERM $pid
+kill -CONT $pid
 wait $pid
 rc=$?
 [ $rc = 1 ] || fail "SIGTERM: expected exit code 1, got $rc"
