@@ -113,6 +113,10 @@ void AppendFile::append(std::string_view data) {
   size_ += static_cast<long long>(data.size());
 }
 
+void AppendFile::sync() {
+  if (::fsync(fd_) != 0) throw_io("sync", path_, errno);
+}
+
 namespace test_hooks {
 
 namespace {

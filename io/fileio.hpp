@@ -43,6 +43,8 @@ class AppendFile {
   AppendFile(const AppendFile&) = delete;
   AppendFile& operator=(const AppendFile&) = delete;
   void append(std::string_view data);
+  // fsync(2): what was appended is on disk.
+  void sync();
   const std::filesystem::path& path() const { return path_; }
 
  private:

@@ -78,6 +78,7 @@ class Log {
     file_.append(s + '\n');
     if (!quiet_) std::cout << s << '\n' << std::flush;
   }
+  void sync() { file_.sync(); }
 
  private:
   AppendFile file_;
@@ -100,6 +101,7 @@ class Thermo {
     out_.append(text);
     header_ = true;
   }
+  void sync() { out_.sync(); }
 
  private:
   AppendFile out_;
@@ -374,13 +376,26 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
     log.line(fmt::format("restart: from {} (step {}, t = {:.9g}, {} frames so far)", from_path, from->run.step,
                          from->run.time, prog.frames));
 
+  // Frames written since the last checkpoint: a checkpoint counts them as written, so they are
+  // put on disk (fsync) before it is, and a power cut cannot leave it pointing at lost frames.
+  std::vector<fs::path> unsynced;
   auto write_frame = [&](const Particles& p, double t) {
     const std::int64_t k = prog.frames;
     if (vtu) {
-      write_vtu((out / frame_file(k, "particles", "vtu")).string(), p, sc.output.fields, t, &sc.materials);
-      if (sc.output.bonds_as_lines) write_bonds_vtu((out / frame_file(k, "bonds", "vtu")).string(), p, t, period);
+      const fs::path f = out / frame_file(k, "particles", "vtu");
+      write_vtu(f.string(), p, sc.output.fields, t, &sc.materials);
+      unsynced.push_back(f);
+      if (sc.output.bonds_as_lines) {
+        const fs::path b = out / frame_file(k, "bonds", "vtu");
+        write_bonds_vtu(b.string(), p, t, period);
+        unsynced.push_back(b);
+      }
     }
-    if (hdf5) write_h5_frame((out / frame_file(k, "particles", "h5")).string(), p, sc.output.fields, t, &sc.materials);
+    if (hdf5) {
+      const fs::path f = out / frame_file(k, "particles", "h5");
+      write_h5_frame(f.string(), p, sc.output.fields, t, &sc.materials);
+      unsynced.push_back(f);
+    }
     ++prog.frames;
     prog.frame_times.push_back(t);
     if (vtu) pvd.add(t, frame_file(k, "particles", "vtu"));
@@ -398,6 +413,10 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
     c.threads = governor.max_threads();
     fs::create_directories(out / "checkpoints");
     const fs::path path = out / "checkpoints" / fmt::format("checkpoint_{:012d}.h5", c.run.step);
+    for (const auto& f : unsynced) sync_path(f);
+    if (!unsynced.empty()) sync_path(out / "frames");
+    unsynced.clear();
+    thermo.sync();
     write_checkpoint(path.string(), p, c);
     auto all = list_checkpoints(out.string());
     for (std::size_t k = 0; k + static_cast<std::size_t>(sc.output.checkpoint_keep) < all.size(); ++k) fs::remove(all[k]);
