@@ -22,11 +22,6 @@ namespace {
 // at static initialisation (no static initialiser calls HDF5).
 const bool g_no_hdf5_atexit = (H5dont_atexit(), true);
 
-// Throws the reason of the HDF5 call that just failed; write_h5_frame() adds the file name.
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw IoError(hdf5_error_reason() + " (" + what + ")");
-}
-
 extern "C" herr_t find_system_message(unsigned, const H5E_error2_t* e, void* out) {
   // The sec2 driver's description carries the system's message: "..., error message = '...', ...".
   static const std::string key = "error message = '";
@@ -46,9 +41,11 @@ void write_dataset(hid_t file, const std::string& name, hid_t type, const void* 
   const hid_t set = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   herr_t status = set < 0 ? -1 : 0;
   if (status == 0 && rows > 0) status = H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  // The reason is read before the closes below, which reset HDF5's error stack.
+  const std::string reason = status < 0 ? hdf5_error_reason() : "";
   if (set >= 0) H5Dclose(set);
   H5Sclose(space);
-  check(status, "write dataset " + name);
+  if (status < 0) throw IoError(reason + " (write dataset " + name + ")");
 }
 
 std::string data_item(const std::string& file, const std::string& set, std::size_t n, int components, bool integer) {
