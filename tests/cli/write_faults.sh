@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Faults while writing, and the folder lock, end to end:
-#   1. the disk fills up during a frame write and during a checkpoint write: the run ends with
+#   1. the disk fills up during a frame write (VTK and HDF5) and during a checkpoint write: the run ends with
 #      exit code 1 and "error: cannot write FILE: <reason>" naming the file; the checkpoints
 #      already there are untouched and no temporary file is left; once there is space again
 #      `rheo run --restart` ends byte-identical to an uninterrupted run. The disk is a small
@@ -34,10 +34,13 @@ else
   echo "SKIP: neither a tmpfs mount nor prlimit is available"; exit 77
 fi
 
-same() {  # same A B: every frame, thermo.csv and the index identical, nothing else in frames/
+# same A B: every frame, thermo.csv and the index identical, nothing else in frames/. HDF5
+# frames are only checked to exist: HDF5 stamps each dataset with its creation time.
+same() {
   local a="$1" b="$2" n=0
   for f in "$a"/frames/*; do
-    cmp -s "$f" "$b/frames/$(basename "$f")" || fail "$(basename "$f") differs between $a and $b"
+    [ -f "$b/frames/$(basename "$f")" ] || fail "$(basename "$f") missing in $b"
+    [ "${f%.h5}" != "$f" ] || cmp -s "$f" "$b/frames/$(basename "$f")" || fail "$(basename "$f") differs between $a and $b"
     n=$((n + 1))
   done
   [ "$(ls "$a/frames" | wc -l)" = "$(ls "$b/frames" | wc -l)" ] || fail "frame files differ: $(ls "$b/frames")"
@@ -60,12 +63,16 @@ digest() { (cd "$1" && find . -type f ! -name .lock -print0 | sort -z | xargs -0
 opts=(--set time.steps=200 --set output.every_steps=20 --set output.checkpoint.every_time=3
       --set output.checkpoint.every_wall=0 --threads 1 -q)
 "$rheo" run "$configs/dam_break.yaml" -o ref "${opts[@]}" || fail "reference run"
+h5=(--set 'output.formats=[vtu,hdf5]')
+"$rheo" run "$configs/dam_break.yaml" -o ref.h5 "${opts[@]}" "${h5[@]}" || fail "reference run with HDF5 frames"
 
-# full NAME FILE KB: stops the run before it writes FILE, leaves KB kilobytes for it, goes on.
+# full NAME FILE KB REF [ARGS]: stops the run before it writes FILE, leaves KB kilobytes for it,
+# lets it go on, then restarts it and compares it with REF.
 full() {
-  local name="$1" file="$2" kb="$3" dir="disk/$1"
+  local name="$1" file="$2" kb="$3" ref="$4" dir="disk/$1"
+  shift 4
   echo "== the disk fills up while writing $file"
-  RHEO_TEST_STOP_BEFORE="$file" "$rheo" run "$configs/dam_break.yaml" -o "$dir" "${opts[@]}" 2> "$name.err" &
+  RHEO_TEST_STOP_BEFORE="$file" "$rheo" run "$configs/dam_break.yaml" -o "$dir" "${opts[@]}" "$@" 2> "$name.err" &
   local pid=$!
   wait_stopped $pid || fail "$name: the run ended before the hook: $(cat "$name.err")"
   local before
@@ -90,10 +97,12 @@ full() {
   "$rheo" run --restart "$dir" -q 2> "$name.restart.err" || fail "$name: restart: $(cat "$name.restart.err")"
   [ "$(cat "$dir/status")" = finished ] || fail "$name: status after the restart"
   echo "  $(grep '^restart: from' "$dir/log.txt")"
-  same ref "$dir"
+  same "$ref" "$dir"
+  [ "$ref" = ref ] || cmp -s "$ref/particles.xmf" "$dir/particles.xmf" || fail "$name: particles.xmf differs"
 }
-full frame frames/particles_000005.vtu 32             # a frame is about 100 kB
-full checkpoint checkpoints/checkpoint_000000000123.h5 256  # a checkpoint is about 790 kB
+full frame frames/particles_000005.vtu 32 ref                   # a frame is about 100 kB
+full checkpoint checkpoints/checkpoint_000000000123.h5 256 ref  # a checkpoint is about 790 kB
+full hdf5 frames/particles_000005.h5 40 ref.h5 "${h5[@]}"       # an HDF5 frame is about 190 kB
 
 echo "== death halfway through a frame write"
 RHEO_TEST_DIE_IN_WRITE=particles_000007.vtu "$rheo" run "$configs/dam_break.yaml" -o die "${opts[@]}"
