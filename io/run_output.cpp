@@ -78,7 +78,6 @@ class Log {
     file_.append(s + '\n');
     if (!quiet_) std::cout << s << '\n' << std::flush;
   }
-  void sync() { file_.sync(); }
 
  private:
   AppendFile file_;
