@@ -172,10 +172,11 @@ void write_checkpoint(const std::string& path, const Particles& p_const, const C
         write_array(g, name, Layout<T>::type(), field.data(), p.n_local, Layout<T>::n);
       });
     }
-    // Test hook: RHEO_TEST_DIE_IN_CHECKPOINT=K dies like kill -9 halfway through writing the
-    // K-th checkpoint of the run (OutputProgress::checkpoints counts it), leaving a partial temporary file behind.
+    // Test hooks: RHEO_TEST_DIE_IN_CHECKPOINT=K dies like kill -9 halfway through writing the
+    // K-th checkpoint of the run (OutputProgress::checkpoints counts it), RHEO_TEST_DIE_IN_WRITE
+    // halfway through the one of that name (fileio.hpp), leaving a partial temporary file behind.
     if (const char* die = std::getenv("RHEO_TEST_DIE_IN_CHECKPOINT");
-        die && std::atoll(die) == c.output.checkpoints) {
+        (die && std::atoll(die) == c.output.checkpoints) || test_hooks::die_in_write(path)) {
       H5Fflush(file, H5F_SCOPE_GLOBAL);
       std::_Exit(137);
     }

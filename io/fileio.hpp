@@ -58,9 +58,10 @@ class AppendFile {
 //                                         the process stops itself (SIGSTOP) so that a test can
 //                                         act at that exact state (fill the disk, send a signal,
 //                                         kill -9) and then send SIGCONT; each NAME fires once.
-//   RHEO_TEST_DIE_IN_WRITE=NAME           halfway through writing a file whose path ends with
-//                                         NAME, the process dies as if by kill -9 (exit 137),
-//                                         leaving the partial temporary file.
+//   RHEO_TEST_DIE_IN_WRITE=NAME[,NAME...] halfway through writing a file whose path ends with
+//                                         NAME (a frame, an index, a checkpoint), the process
+//                                         dies as if by kill -9 (exit 137), leaving the partial
+//                                         temporary file.
 namespace test_hooks {
 void before_write(const std::filesystem::path& path);
 bool die_in_write(const std::filesystem::path& path);
