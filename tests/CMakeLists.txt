@@ -89,7 +89,7 @@ add_test(NAME cli.write_faults
 set_tests_properties(cli.write_faults PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
 # kill -9 at random moments (seeded) and --restart until the run finishes, byte-identical to an
 # uninterrupted run: 6 kill -9 (plus deaths inside a frame write by a test hook) in the default
-# run, about 10 s; 40 under label kill_long, about 30 s.
+# run, about 10 s; 40 under label kill_long, about 1.5 min.
 add_test(NAME cli.kill_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_restart.sh $<TARGET_FILE:rheo> ${PROJECT_SOURCE_DIR}/configs
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_kill_restart 6 3)
