@@ -7,7 +7,7 @@
 #      tmpfs where this process may mount one (root); elsewhere a file-size limit set on the
 #      running process (prlimit; rheo ignores SIGXFSZ, so the write fails with EFBIG);
 #   2. a death halfway through a frame write (RHEO_TEST_DIE_IN_WRITE) leaves only a .tmp file;
-#      the restart removes it and ends byte-identical;
+#      the restart removes it (and a torn last line of thermo.csv) and ends byte-identical;
 #   3. while a run is in progress, a second `rheo run` into its folder (with --force too) and a
 #      `rheo run --restart` of it are refused with exit code 2 and a message naming the folder
 #      and the holder's pid, and the running run's files are untouched; after kill -9 of that
@@ -112,6 +112,8 @@ rc=$?
 [ ! -e die/frames/particles_000007.vtu ] || fail "the partial frame took the frame's name"
 grep -q 'particles_000006.vtu' die/particles.pvd && ! grep -q 'particles_000007' die/particles.pvd \
   || fail "the index should end at frame 6"
+# A torn last row (what a short write without the cut-back would leave) is dropped on restart.
+printf '19' >> die/thermo.csv
 "$rheo" run --restart die -q || fail "restart after a death in a frame write"
 same ref die
 
