@@ -597,7 +597,13 @@ void describe_scene(const Scene& sc, std::ostream& out) {
   out << "stages     ";
   for (const auto& e : sim->effects()) out << e->name() << " ";
   out << "\n";
-  sim->setup();
+  // A failure in the set-up (before any step) follows from the scene alone, so `check`
+  // reports it as bad input; `rheo run` of the same scene exits 3 at step 0.
+  try {
+    sim->setup();
+  } catch (const NumericalFailure& ex) {
+    throw InputError(std::string("the scene fails before its first step: ") + ex.what());
+  }
   const auto bounds = sim->dt_bounds();
   out << fmt::format("dt         {} ({})\n", sc.time.dt, sc.time.adaptive ? "adaptive, at most" : "fixed");
   for (const auto& b : bounds)

@@ -70,14 +70,17 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : rheo::kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // A command-line error in the documented form, the program standing for the file.
+    std::cerr << "rheo: error: " << e.what() << "\n"
+              << "rheo: note: run 'rheo --help' or 'rheo COMMAND --help' for the options\n";
+    return rheo::kExitBadInput;
   }
 
   if (progress) opt.progress = 1;
   if (no_progress) opt.progress = 0;
   if (*run && scene_path.empty() && restart_dir.empty()) {
-    std::cerr << "error: run: give a scene file, or --restart DIR\n";
+    std::cerr << "rheo: error: run: give a scene file, or --restart DIR\n";
     return rheo::kExitBadInput;
   }
 
@@ -92,7 +95,7 @@ int main(int argc, char** argv) {
       for (const auto& s : sweeps) {
         const auto eq = s.find('=');
         if (eq == std::string::npos || eq == 0) {
-          std::cerr << "error: --sweep " << s << ": expected key.path=v1,v2,...\n";
+          std::cerr << "rheo: error: --sweep " << s << ": expected key.path=v1,v2,...\n";
           return rheo::kExitBadInput;
         }
         spec.parameters.emplace_back(s.substr(0, eq), rheo::split_sweep_values(s.substr(eq + 1)));
@@ -113,7 +116,9 @@ int main(int argc, char** argv) {
   } catch (const rheo::InputError& e) {
     // Scene errors come as file:line:col lines; one found later (at set-up) is given the file.
     std::string msg = e.what();
-    if (msg.find("error: ") == std::string::npos) msg = scene_path + ": error: " + msg;
+    const std::string file = *sweep ? sweep_input : scene_path.empty() ? restart_dir : scene_path;
+    if (msg.find("error: ") == std::string::npos) msg = file + ": error: " + msg;
+    else if (msg.rfind("error: ", 0) == 0) msg = file + ": " + msg;
     if (msg.empty() || msg.back() != '\n') msg += '\n';
     std::cerr << msg;
     return rheo::kExitBadInput;
