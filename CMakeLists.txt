@@ -24,6 +24,16 @@ set(RHEO_MATH -fno-math-errno)
 # of docs/accuracy-cost.md; the default build has everything.
 option(RHEO_WITH_THERMAL_SOLIDS "compile the heat and solid effects" ON)
 
+# ON builds every target with AddressSanitizer and UndefinedBehaviorSanitizer (any report stops
+# the program), for the `sanitize` test label (tests/CMakeLists.txt). Use a separate folder:
+# cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRHEO_SANITIZE=ON
+option(RHEO_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(RHEO_SANITIZE)
+  set(RHEO_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${RHEO_SANITIZE_FLAGS} -O1)
+  add_link_options(${RHEO_SANITIZE_FLAGS})
+endif()
+
 # The library holds everything but main(), so tests drive the real solver in-process.
 add_library(rheo_core
   solver/particles.cpp

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Sets everything up (Debian packages, build) and runs the default test suite:
-# unit, command-line, ParaView, validation and stability (short form) tests (about 6.5 minutes on 2 cores after
+# unit, command-line, ParaView, validation, stability (short form) and fuzz (short form) tests (about 7.5 minutes on 2 cores after
 # the build). The long stability forms (label stability_long) and checks that do
 # not pass yet (label validation_open), the PySPH side-by-side check (label benchmark) and the
-# long forms of the round-trip (label scenes_long) and kill -9 (label kill_long) tests are left
-# out: ctest -L validation_open, ctest -L kill_long.
+# long forms of the round-trip (label scenes_long), kill -9 (label kill_long) and fuzzer
+# (label fuzz_long, tests/fuzz/README.md) tests are left out: ctest -L validation_open,
+# ctest -L kill_long, ctest -L fuzz_long.
 # Usage: scripts/test.sh [extra ctest arguments]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
-ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark|scenes_long|kill_long' "$@"
+ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark|scenes_long|kill_long|fuzz_long' "$@"

@@ -162,3 +162,40 @@ if(benchmark_FOUND)
   set_tests_properties(postprocess.benchmark_quick PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "wrote .*performance.md")
 endif()
+
+# The structural fuzzer over the scene reader and the command line (tests/fuzz/README.md).
+# Short form: a fixed 600 cases (about a minute on 2 cores), label `fuzz`, in the default run.
+# Long form: 100 000 cases of another seed, label `fuzz_long`, left out of scripts/test.sh.
+set(RHEO_FUZZ ${RHEO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_scenes.py --rheo $<TARGET_FILE:rheo>
+              --root ${PROJECT_SOURCE_DIR} --jobs 2)
+if(RHEO_SANITIZE)
+  # ASan reserves terabytes of address space, so RLIMIT_AS cannot bound it: its own
+  # hard_rss_limit_mb (ASAN_OPTIONS below) bounds the memory instead.
+  list(APPEND RHEO_FUZZ --memory-gb 0)
+endif()
+add_test(NAME fuzz.short COMMAND ${RHEO_FUZZ} --seed 1 --cases 600 --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_short)
+set_tests_properties(fuzz.short PROPERTIES LABELS fuzz TIMEOUT 900)
+add_test(NAME fuzz.long COMMAND ${RHEO_FUZZ} --seed 2 --cases 100000 --show 50
+                                --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_long)
+set_tests_properties(fuzz.long PROPERTIES LABELS fuzz_long TIMEOUT 36000)
+
+# With -DRHEO_SANITIZE=ON (a separate build folder, CMakeLists.txt), label `sanitize`: the unit
+# tests, the bad-input corpus, the short fuzzer and the round trip over every scene, with any
+# AddressSanitizer, LeakSanitizer or UndefinedBehaviorSanitizer report failing the test.
+if(RHEO_SANITIZE)
+  set(RHEO_SANITIZER_ENV
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1:hard_rss_limit_mb=6144:detect_stack_use_after_return=0"
+      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitize/lsan.supp:print_suppressions=0")
+  add_test(NAME sanitize.unit_tests COMMAND unit_tests)
+  set_tests_properties(sanitize.unit_tests PROPERTIES LABELS sanitize TIMEOUT 1800)
+  set(sanitized sanitize.unit_tests fuzz.short cli.bad_input_corpus)
+  if(TEST cli.round_trip)
+    list(APPEND sanitized cli.round_trip)
+  endif()
+  foreach(t ${sanitized})
+    set_property(TEST ${t} APPEND PROPERTY LABELS sanitize)
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT ${RHEO_SANITIZER_ENV})
+  endforeach()
+  set_property(TEST cli.bad_input_corpus PROPERTY TIMEOUT 900)
+endif()
