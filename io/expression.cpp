@@ -1,7 +1,9 @@
 #include "io/expression.hpp"
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
@@ -98,8 +100,12 @@ class Parser {
     }
     const char c = s_[pos_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
-      std::size_t used = 0;
-      const double v = std::stod(s_.substr(pos_), &used);
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(s_.c_str() + pos_, &end);
+      const std::size_t used = static_cast<std::size_t>(end - (s_.c_str() + pos_));
+      if (used == 0) fail("expected a number");
+      if (errno == ERANGE && std::abs(v) > 1.0) fail("number out of range");
       pos_ += used;
       auto n = std::make_shared<Expression::Node>();
       n->value = v;
@@ -144,6 +150,10 @@ class Parser {
 }  // namespace
 
 Expression Expression::parse(const std::string& text) {
+  // The parser, the evaluation and the tree's destruction recurse once per nesting level or
+  // operator; a bounded length bounds that depth far below the stack's limit.
+  if (text.size() > kMaxLength)
+    throw std::invalid_argument("longer than " + std::to_string(kMaxLength) + " characters");
   Expression e;
   Parser p(text);
   e.root_ = p.parse();

@@ -9,6 +9,7 @@ namespace rheo {
 class Expression {
  public:
   struct Node;
+  static constexpr std::size_t kMaxLength = 1000;  // characters
   static Expression parse(const std::string& text);  // throws std::invalid_argument
   double operator()(double x, double y, double z, double t = 0.0) const;
 

@@ -47,11 +47,17 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return best;
 }
 
+std::string excerpt(const std::string& text) {
+  constexpr std::size_t kShown = 60;
+  if (text.size() <= kShown) return text;
+  return text.substr(0, kShown) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
-  return "'" + n.Scalar() + "'";
+  return "'" + excerpt(n.Scalar()) + "'";
 }
 
 MapReader::MapReader(ErrorList& errors, const YAML::Node& node, std::string path, YAML::Node out,
@@ -223,7 +229,7 @@ std::string MapReader::choice(const std::string& key, const std::vector<std::str
   if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-    std::string msg = "expected one of " + list + ", got '" + v + "'";
+    std::string msg = "expected one of " + list + ", got '" + excerpt(v) + "'";
     const std::string near = did_you_mean(v, choices);
     if (!near.empty()) msg += " (did you mean '" + near + "'?)";
     error(key, msg);

@@ -80,5 +80,7 @@ class MapReader {
 };
 
 std::string describe(const YAML::Node& n);  // "a list", "'abc'", ... for messages
+// The text itself when short, else its start and its length: messages stay one screen line.
+std::string excerpt(const std::string& text);
 
 }  // namespace rheo

@@ -293,7 +293,7 @@ VelocitySpec read_velocity(MapReader& body, int dim) {
       try {
         (void)Expression::parse(e);
       } catch (const std::exception& ex) {
-        r.require(false, "expression", std::string("cannot parse '") + e + "': " + ex.what());
+        r.require(false, "expression", "cannot parse '" + excerpt(e) + "': " + ex.what());
       }
     }
   } else {
@@ -948,7 +948,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
                 b.temperature_expression = *expr;
                 body_fields.back().push_back({*expr, t.path("expression"), t.mark("expression")});
               } catch (const std::exception& ex) {
-                t.require(false, "expression", std::string("cannot parse '") + *expr + "': " + ex.what());
+                t.require(false, "expression", "cannot parse '" + excerpt(*expr) + "': " + ex.what());
               }
             }
             t.finish();
@@ -1014,6 +1014,10 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     }
     sc.time.c_force = r.number("c_force", 0.25);
     sc.time.dt_min = r.number("dt_min", sc.time.dt * 1e-6);
+    // The adaptive step may shrink down to dt_min, so dt_min above dt stops the run at step 0.
+    if (sc.time.dt > 0.0)
+      r.require(sc.time.dt_min >= 0.0 && sc.time.dt_min <= sc.time.dt, "dt_min",
+                "expected 0 <= dt_min <= dt (" + num(sc.time.dt) + "), got " + num(sc.time.dt_min));
     r.finish();
     resolved["time"] = o;
   }
@@ -1295,14 +1299,21 @@ Scene load_scene_text(const std::string& text, const std::string& name,
     // A key that came from --set has no place in the file: say where it came from instead.
     std::vector<std::string> messages = e.messages;
     // (The value's own position, if any, is that of the --set text, not of the file.)
+    // Messages name list items as bodies[0], --set as bodies.0; a message is the override's
+    // when its key path is the override's or lies below it.
     for (auto& m : messages)
       for (const auto& o : overrides) {
-        const std::string key = ": error: " + bracketed(o.substr(0, o.find('=')));
-        auto at = m.find(key + ":");
-        if (at == std::string::npos) at = m.find(key + "[");
-        if (at == std::string::npos) at = m.find(key + ".");
-        if (m.rfind(name, 0) == 0 && at != std::string::npos && m.find(": error: ") == at)
-          m = name + ": error: --set " + m.substr(at + 9);
+        const std::string set_path = o.substr(0, o.find('='));
+        const auto at = m.find(": error: ");
+        if (m.rfind(name, 0) != 0 || at == std::string::npos) continue;
+        const std::string rest = m.substr(at + 9);
+        // A number is a list index or a map key (materials.0): either form may be the message's.
+        for (const std::string& key : {bracketed(set_path), set_path})
+          if (rest.rfind(key, 0) == 0 && rest.size() > key.size() &&
+              std::string(".[:").find(rest[key.size()]) != std::string::npos) {
+            m = name + ": error: --set " + rest;
+            break;
+          }
       }
     throw SceneError(messages);
   }

@@ -16,6 +16,7 @@ rheo_test_executable(unit_tests unit 300
   unit/test_materials.cpp
   unit/test_neighbors.cpp
   unit/test_scene.cpp
+  unit/test_scene_fuzz.cpp
   unit/test_engine.cpp
   unit/test_output.cpp
   unit/test_thermal.cpp

@@ -20,3 +20,19 @@ execute_process(COMMAND ${RHEO} run RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "no scene argument: expected exit code 2, got ${rc}")
 endif()
+# Command-line errors come in the documented form, the program standing for the file.
+foreach(args "run;RHEO_CONFIGS/taylor_green.yaml;--threads;x" "run;RHEO_CONFIGS/taylor_green.yaml;--bogus"
+             "sweep;RHEO_CONFIGS/taylor_green.yaml;--sweep;time.dt=1;-j;x" "run" "sweep;RHEO_CONFIGS/taylor_green.yaml;--sweep;=1")
+  string(REPLACE "RHEO_CONFIGS" "${CMAKE_CURRENT_LIST_DIR}/../../configs" args "${args}")
+  execute_process(COMMAND ${RHEO} ${args} -o ${WORK}/cli_out RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "^rheo: error: ")
+    message(FATAL_ERROR "rheo ${args}: expected exit code 2 and 'rheo: error: ...', got ${rc}: ${err}")
+  endif()
+endforeach()
+# A scene that fails before its first step is bad input for `rheo check`.
+execute_process(COMMAND ${RHEO} check ${CMAKE_CURRENT_LIST_DIR}/../../configs/dam_break.yaml
+                        --set effects.gravity.acceleration=[0,-1e308]
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "dam_break.yaml: error: the scene fails before its first step: step 0 ")
+  message(FATAL_ERROR "check of a scene that cannot start: expected exit code 2, got ${rc}: ${err}")
+endif()

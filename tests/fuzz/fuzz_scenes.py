@@ -47,6 +47,10 @@ KEY_NAMES = ["", "a", "type", "name", "materials", "bodies", "effects", "time", 
 YAML_CHARS = list(":[]{},&*!|>'\"%@`#-? \t\n\\") + ["\x00", "\xff", "\r", "&a", "*a", "<<: ", "---\n", "...\n"]
 THREADS = ["1", "2", "0", "-1", "-2147483649", "1000000", "99999999999999999999", "x", "", "1.5", "2e3", "3"]
 JOBS = ["1", "2", "0", "-1", "99999999999999999999", "x", "", "1000000"]
+EXPRESSIONS = ["x", "sin(x)*y", "1/0", "0/0", "log(0)", "sqrt(-1)", "exp(1000)", "1e999", "1e-999", ".", "1e",
+               "((1)", "x y", "t", "pi^pi^pi", "x^-1", "(" * 5000 + "1" + ")" * 5000, "-" * 5000 + "1",
+               "+".join(["x"] * 3000), "^".join(["2"] * 3000), "sin", "sin(", "abs(x)-", "\x00", "\u00fc", "", " ",
+               "tanh(y)*1e308*1e308", "0x10", "1..2", "x" * 2000]
 SET_VALUES = RAW_VALUES + ["[", "{", "'", "\"", ":", "- a", "a: b: c", "&x 1", "*x", "!", "|"]
 
 
@@ -123,7 +127,17 @@ def mutate_structure(rng, root, raw):
         nodes = list(walk(root))
         path, value = rng.choice(nodes)
         op = rng.choice(["replace", "replace", "replace", "delete", "duplicate", "rename", "alias",
-                         "alias", "cycle", "wrap", "empty_container"])
+                         "alias", "cycle", "wrap", "empty_container", "expression"])
+        if op == "expression" and isinstance(root, dict) and isinstance(root.get("bodies"), list) and root["bodies"]:
+            # Velocity and temperature given as expressions (io/expression.cpp).
+            body = rng.choice(root["bodies"])
+            if isinstance(body, dict):
+                exprs = [rng.choice(EXPRESSIONS) for _ in range(rng.choice([1, 2, 2, 3]))]
+                if rng.random() < 0.5:
+                    body["velocity"] = {"expression": exprs}
+                else:
+                    body["temperature"] = {"expression": exprs[0]}
+            continue
         if not path:
             if op == "replace":
                 return shapes(rng, raw)
