@@ -56,5 +56,25 @@ TEST(SceneFuzz, DtMinAboveDtIsRefused) {
   EXPECT_FALSE(errors_of({"time.dt_min=-1"}).empty());
 }
 
+// --set values have positions in the --set text, not in the file: their messages name the --set,
+// also below a list index (bodies.0 is bodies[0] in messages) and under a numeric map key.
+TEST(SceneFuzz, SetErrorsBelowAnIndexNameTheSet) {
+  auto e = errors_of({"bodies.0.velocity={expression: ['1e999', 'x']}"});
+  EXPECT_TRUE(has(e, "scene.yaml: error: --set bodies[0].velocity.expression: cannot parse '1e999': "
+                     "number out of range at character 1")) << e[0];
+  e = errors_of({"materials.0=[1, 2]"});
+  EXPECT_TRUE(has(e, "scene.yaml: error: --set materials.0: expected a map of keys, got a list")) << e[0];
+}
+
+// Deep nesting and long operator chains overflowed the stack of the recursive parser.
+TEST(SceneFuzz, LongExpressionIsRefused) {
+  const std::string deep = std::string(20000, '(') + "1" + std::string(20000, ')');
+  const auto e = errors_of({"bodies.0.velocity={expression: ['" + deep + "', 'x']}"});
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("cannot parse '((((("), std::string::npos) << e[0];
+  EXPECT_NE(e[0].find("... (40001 characters)': longer than 1000 characters"), std::string::npos) << e[0];
+  EXPECT_TRUE(errors_of({"bodies.0.velocity={expression: ['" + std::string(400, '-') + "x', 'x']}"}).empty());
+}
+
 }  // namespace
 }  // namespace rheo
