@@ -111,7 +111,10 @@ int main(int argc, char** argv) {
     }
     return rheo::run_scene(scene, opt);
   } catch (const YAML::Exception& e) {
-    std::cerr << sweep_input << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": error: " << e.msg << "\n";
+    // A file that cannot be opened has no position (a null mark).
+    std::cerr << sweep_input;
+    if (!e.mark.is_null()) std::cerr << ":" << e.mark.line + 1 << ":" << e.mark.column + 1;
+    std::cerr << ": error: " << e.msg << "\n";
     return rheo::kExitBadInput;
   } catch (const rheo::InputError& e) {
     // Scene errors come as file:line:col lines; one found later (at set-up) is given the file.

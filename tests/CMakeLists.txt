@@ -199,4 +199,7 @@ if(RHEO_SANITIZE)
     set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT ${RHEO_SANITIZER_ENV})
   endforeach()
   set_property(TEST cli.bad_input_corpus PROPERTY TIMEOUT 900)
+  if(TEST cli.round_trip)
+    set_property(TEST cli.round_trip PROPERTY TIMEOUT 7200)  # the sanitizers slow rheo 3-5 times
+  endif()
 endif()

@@ -36,3 +36,9 @@ execute_process(COMMAND ${RHEO} check ${CMAKE_CURRENT_LIST_DIR}/../../configs/da
 if(NOT rc EQUAL 2 OR NOT err MATCHES "dam_break.yaml: error: the scene fails before its first step: step 0 ")
   message(FATAL_ERROR "check of a scene that cannot start: expected exit code 2, got ${rc}: ${err}")
 endif()
+# A sweep input that cannot be opened has no line and column.
+execute_process(COMMAND ${RHEO} sweep ${WORK}/missing_sweep.yaml --sweep time.dt=1 -o ${WORK}/sweep_out
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "^[^\n]*missing_sweep.yaml: error: bad file")
+  message(FATAL_ERROR "missing sweep input: expected exit code 2 and 'FILE: error: bad file', got ${rc}: ${err}")
+endif()
