@@ -335,8 +335,12 @@ def judge(c, rc, err, out_text, out):
         return "time-out"
     if rc < 0:
         return f"killed by signal {signal.Signals(-rc).name}"
-    if rc == 3 and c.args[0] == "run" and "error: numerical failure" in err:
-        return None
+    if rc == 3 and c.args[0] == "run":
+        # The failure is logged on stdout, or only in the folder's log.txt with -q.
+        log = os.path.join(out, "log.txt")
+        logged = open(log, errors="replace").read() if os.path.exists(log) else ""
+        if "error: numerical failure" in err + out_text + logged:
+            return None
     if c.args[0] == "sweep":
         # The sweep's own line per case: each case must obey the rule of `rheo run` too.
         codes = {int(x) for x in re.findall(r"\(exit (-?\d+)\)", out_text)}
