@@ -762,7 +762,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     YAML::Node o(YAML::NodeType::Map);
     top.touch("materials");
     const YAML::Node raw = top.raw("materials");
-    if (!raw.IsDefined()) {
+    if (!top.has("materials")) {
       top.require(false, "materials", "missing required key (a map of materials by name)");
     } else if (!raw.IsMap()) {
       top.require(false, "materials", "expected a map of materials by name, got " + describe(raw));
@@ -836,7 +836,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     YAML::Node o(YAML::NodeType::Sequence);
     top.touch("bodies");
     const YAML::Node raw = top.raw("bodies");
-    if (!raw.IsDefined()) {
+    if (!top.has("bodies")) {
       top.require(false, "bodies", "missing required key (a list of bodies)");
     } else if (!raw.IsSequence()) {
       top.require(false, "bodies", "expected a list of bodies, got " + describe(raw));
