@@ -391,8 +391,11 @@ def main():
     start = time.monotonic()
     failures, slowest = [], (0.0, -1)
     with ProcessPoolExecutor(max_workers=a.jobs) as pool:
-        for k, fail, seconds in pool.map(run_case, jobs, chunksize=8):
+        for done, (k, fail, seconds) in enumerate(pool.map(run_case, jobs, chunksize=8), 1):
             slowest = max(slowest, (seconds, k))
+            if done % 5000 == 0:  # the long form's progress
+                print(f"{done} of {len(jobs)} cases in {time.monotonic() - start:.0f} s, {len(failures)} failed",
+                      flush=True)
             if fail:
                 failures.append((k, fail))
                 if len(failures) <= a.show:
