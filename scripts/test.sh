@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets everything up (Debian packages, build) and runs the default test suite:
-# unit, command-line, ParaView, validation, stability (short form) and fuzz (short form) tests (about 7.5 minutes on 2 cores after
+# unit, command-line, ParaView, validation, stability (short form) and fuzz (short form) tests (about 10-16 minutes on 2 cores after
 # the build). The long stability forms (label stability_long) and checks that do
 # not pass yet (label validation_open), the PySPH side-by-side check (label benchmark) and the
 # long forms of the round-trip (label scenes_long), kill -9 (label kill_long) and fuzzer
