@@ -390,11 +390,18 @@ def machine():
 
 def report(result, path):
     m = result["machine"]
-    md = ["# Performance\n",
-          "Measured by `scripts/benchmark.sh` (`postprocess/benchmark.py`) in one run on %s: %s, %s cores, %s GB, "
-          "Debian %s, %s, commit %s. Regenerate with `scripts/benchmark.sh`; every figure below comes from "
-          "that one run (`out/benchmark/benchmark.json`).\n" %
-          (m.get("date"), m.get("cpu"), m.get("cores"), m.get("memory_gb"), m.get("os"), m.get("compiler"), m.get("commit")),
+    # docs/performance.md holds the default sections; another --docs file (docs/contention.md) says
+    # how it was made.
+    full = os.path.basename(path) == "performance.md"
+    sections = [k for k in result if k != "machine"]
+    command = ("scripts/benchmark.sh" if full else "/usr/bin/python3 postprocess/benchmark.py --only %s --docs %s"
+               % (",".join(sections), os.path.relpath(path, ROOT)))
+    md = ["# Performance\n" if full else "# Performance: %s\n" % ", ".join(sections),
+          "Measured by `%s` in one run on %s: %s, %s cores, %s GB, "
+          "Debian %s, %s, commit %s. Every figure below comes from that one run (`benchmark.json` in the "
+          "output folder).\n" %
+          (command, m.get("date"), m.get("cpu"), m.get("cores"), m.get("memory_gb"), m.get("os"), m.get("compiler"),
+           m.get("commit")),
           "Step times are the solver's own stage timers (the steps only: no start-up, frames or checkpoints). "
           "The machine is a shared virtual machine; single runs vary by up to 30 %, hence medians of "
           "alternating runs.\n"]
