@@ -82,6 +82,18 @@ CellGrid make_grid(const Particles& p, double cell_size) {
   }
   if (p.size() == 0) lo = hi = Vec::Zero();
   g.lo = lo;
+  // Particles spread over a box far larger than their count needs (a huge periodic domain whose
+  // images lie far away, bodies far apart) would need more cells than memory holds: the cells
+  // grow until there are at most 8 per particle (and 4096). Any cell of at least the cutoff gives
+  // the same pairs: candidates are tested by distance, and each slice is ordered by j.
+  const double most = 8.0 * static_cast<double>(p.size()) + 4096.0;
+  auto cells = [&](double size) {
+    double c = 1.0;
+    for (int a = 0; a < p.dim; ++a) c *= std::floor((hi[a] - lo[a]) / size) + 1.0;
+    return c;
+  };
+  // (A non-finite extent, from a state the health check is about to refuse, is left alone.)
+  while (std::isfinite(cells(cell_size)) && cells(cell_size) > most) cell_size *= 2.0;
   g.inv = 1.0 / cell_size;
   for (int a = 0; a < p.dim; ++a)
     g.n[a] = std::max<std::int64_t>(1, static_cast<std::int64_t>((hi[a] - lo[a]) * g.inv) + 1);

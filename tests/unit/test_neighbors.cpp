@@ -73,6 +73,32 @@ void check(int dim, bool periodic, bool clustered, unsigned seed) {
   EXPECT_EQ(from_list(p, list), brute_force(p, d, h));
 }
 
+// Two clusters 1e12 apart (bodies far apart, or a huge periodic domain's images): a grid of
+// cells of the cutoff would need 1e23 cells; the grid's cells grow instead, and the pairs are
+// still exactly those within the support.
+TEST(NeighborSearch, ClustersFarApartNeedNoHugeGrid) {
+  Domain d;
+  d.dim = 2;
+  d.lo = Vec(-1e12, -1e12, 0);
+  d.hi = Vec(1e12, 1e12, 0);
+  Particles p;
+  p.dim = 2;
+  for (int k = 0; k < 50; ++k) {
+    const double far = k % 2 ? 1e12 - 10.0 : -1e12 + 1.0;
+    p.add(Vec(far + 0.5 * (k % 7), far + 0.5 * (k / 7), 0), Vec::Zero(), 1.0, 0, Phase::fluid, Motion::free);
+  }
+  const double h = 1.7;
+  Halo halo;
+  halo.build(p, d, h);
+  NeighborList list;
+  list.build(p, h);
+  EXPECT_EQ(from_list(p, list), brute_force(p, d, h));
+  EXPECT_FALSE(brute_force(p, d, h).empty());
+  p.reorder(NeighborList::cell_order(p, h));
+  list.build(p, h);
+  EXPECT_EQ(from_list(p, list), brute_force(p, d, h));
+}
+
 TEST(NeighborSearch, RandomCloud2D) { check(2, false, false, 1); }
 TEST(NeighborSearch, RandomCloud3D) { check(3, false, false, 2); }
 TEST(NeighborSearch, ClusteredCloud2D) { check(2, false, true, 3); }
