@@ -221,12 +221,7 @@ void write_checkpoint(const std::string& path, const Particles& p_const, const C
     std::remove(tmp.c_str());
     throw IoError("cannot write " + path + ": " + e.what());
   }
-  try {
-    rename_file(tmp, path);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
+  rename_file(tmp, path);
   sync_path(fs::path(path).parent_path());
 }
 

@@ -47,6 +47,7 @@ int close_fd(int fd) { return ::close(fd) == 0 ? 0 : errno; }
 void rename_file(const fs::path& from, const fs::path& to) {
   if (::rename(from.c_str(), to.c_str()) != 0) {
     const int err = errno;
+    ::unlink(from.c_str());
     throw IoError("cannot rename " + from.string() + " to " + to.string() + ": " + std::strerror(err));
   }
 }
@@ -78,12 +79,7 @@ void write_atomically(const fs::path& path, std::string_view data, bool sync) {
     ::unlink(tmp.c_str());
     throw_io("write", path, err);
   }
-  try {
-    rename_file(tmp, path);
-  } catch (...) {
-    ::unlink(tmp.c_str());
-    throw;
-  }
+  rename_file(tmp, path);
   if (sync) sync_path(path.has_parent_path() ? path.parent_path() : fs::path("."));
 }
 

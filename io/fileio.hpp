@@ -27,7 +27,7 @@ class IoError : public std::runtime_error {
 // folder is fsynced after the rename too, so the new name survives a power cut).
 void write_atomically(const std::filesystem::path& path, std::string_view data, bool sync = false);
 
-// rename(2) that throws IoError naming both files.
+// rename(2) that throws IoError naming both files; on failure `from` (a temporary file) is removed.
 void rename_file(const std::filesystem::path& from, const std::filesystem::path& to);
 
 // fsync(2) of a file or a folder; throws IoError.

@@ -103,12 +103,7 @@ void write_h5_frame(const std::string& path, const Particles& p, const std::vect
     std::remove(tmp.c_str());
     throw IoError("cannot write " + path + ": " + e.what());
   }
-  try {
-    rename_file(tmp, path);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
+  rename_file(tmp, path);
 }
 
 void XdmfIndex::add(const std::string& dir, double time, const std::string& relative_file) {
