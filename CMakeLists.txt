@@ -38,10 +38,11 @@ endif()
 add_library(rheo_core
   solver/particles.cpp
   solver/neighbors.cpp
+  solver/kernels.cpp
   solver/simulation.cpp
-  solver/registry.cpp
   solver/thread_governor.cpp
-  physics/kernels.cpp
+  physics/registry.cpp
+  physics/fluid_declarations.cpp
   physics/rk.cpp
   physics/eos.cpp
   physics/fluid.cpp
@@ -55,6 +56,7 @@ add_library(rheo_core
   io/scene.cpp
   io/expression.cpp
   io/generate.cpp
+  io/setup.cpp
   io/vtk_output.cpp
   io/hdf5_output.cpp
   io/checkpoint.cpp
@@ -69,7 +71,7 @@ target_link_libraries(rheo_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX
                       ${VTK_LIBRARIES} HDF5::HDF5)
 vtk_module_autoinit(TARGETS rheo_core MODULES ${VTK_LIBRARIES})
 
-add_executable(rheo solver/main.cpp)
+add_executable(rheo io/main.cpp)
 target_compile_options(rheo PRIVATE ${RHEO_WARNINGS} ${RHEO_MATH})
 target_link_libraries(rheo PRIVATE rheo_core CLI11::CLI11)
 

@@ -97,6 +97,7 @@ Generated generate_particles(const Scene& sc) {
   Particles& p = g.particles;
   p.dim = sc.dim;
 
+  const SceneFacts facts = scene_facts(sc);
   for (const auto& b : sc.bodies) {
     const Material& mat = sc.materials[static_cast<std::size_t>(b.material)];
     const std::vector<Vec> pts = body_points(b, sc.domain);
@@ -110,11 +111,7 @@ Generated generate_particles(const Scene& sc) {
     for (const auto& e : b.velocity.expression) expr.push_back(Expression::parse(e));
     const Vec L = sc.domain.length();
     // Depth below the body's top, measured against the gravity of this body's material.
-    Vec g_body = Vec::Zero();
-    for (const auto& bf : sc.effects.body_forces)
-      if (bf.materials.empty() ||
-          std::find(bf.materials.begin(), bf.materials.end(), b.material) != bf.materials.end())
-        g_body += bf.acceleration;
+    const Vec g_body = body_acceleration(facts, b.material);
     const double g_norm = g_body.norm();
     const Vec up = g_norm > 0.0 ? Vec(-g_body / g_norm) : Vec::UnitY();
     double top = -1e300;

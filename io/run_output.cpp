@@ -22,7 +22,7 @@
 #include "io/fileio.hpp"
 #include "io/hdf5_output.hpp"
 #include "io/vtk_output.hpp"
-#include "solver/registry.hpp"
+#include "io/setup.hpp"
 #include "solver/thread_governor.hpp"
 
 namespace rheo {
@@ -246,7 +246,7 @@ void remove_frames_from(const fs::path& out, std::int64_t from) {
 
 std::string effect_list(const Scene& sc) {
   std::string s;
-  for (const auto& n : sc.effects.names) s += (s.empty() ? "" : ", ") + n;
+  for (const auto& e : sc.effects) s += (s.empty() ? "" : ", ") + e.name;
   return s.empty() ? "(none)" : s;
 }
 

@@ -16,6 +16,7 @@
 #include "io/expression.hpp"
 #include "io/generate.hpp"
 #include "io/reader.hpp"
+#include "physics/registry.hpp"
 
 namespace rheo {
 
@@ -384,23 +385,131 @@ ViscosityLaw read_viscosity(MapReader& mat) {
   return v;
 }
 
-const std::vector<std::string>& effect_names() {
-  static const std::vector<std::string> names = {
-      "continuity", "summation", "pressure", "viscosity", "artificial_viscosity",
-      "walls",      "surface",   "shifting", "gravity",   "body_force",
-      "heat_conduction", "phase_change", "heating", "bonds", "rheo_solid"};
-  return names;
+// The index of material `name`, or -1 with an error at `key` that offers the nearest name.
+int material_index(MapReader& r, const std::string& key, const std::string& name, const std::vector<Material>& materials) {
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < materials.size(); ++k) {
+    if (materials[k].name == name) return static_cast<int>(k);
+    names.push_back(materials[k].name);
+  }
+  std::string msg = "unknown material '" + name + "'";
+  const auto near = did_you_mean(name, names);
+  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+  r.require(false, key, msg);
+  return -1;
 }
 
-void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& where) {
-  EffectsSpec& fx = sc.effects;
+// Where each option given in the scene is, by key path (effects.continuity.form), for the
+// messages of the rules.
+using Marks = std::map<std::string, YAML::Mark>;
+
+double number_default(const OptionSpec& o, const SceneFacts& facts) {
+  const std::string text = o.default_of ? o.default_of(facts) : o.default_value;
+  return text.empty() ? 0.0 : std::stod(text);
+}
+
+bool in_range(const OptionSpec& o, double x, int dim) {
+  const double hi = o.hi_is_dimension ? dim : o.hi;
+  if (o.has_lo && (o.lo_open ? !(x > o.lo) : !(x >= o.lo))) return false;
+  if (o.has_hi && (o.hi_open ? !(x < hi) : !(x <= hi))) return false;
+  return true;
+}
+
+void read_options(MapReader& r, const std::vector<OptionSpec>& specs, const SceneFacts& facts, OptionValues& values,
+                  Marks& marks);
+
+// One option, by its declared type: default filled in, range checked.
+void read_option(MapReader& r, const OptionSpec& o, const SceneFacts& facts, OptionValue& v, Marks& marks) {
+  const std::string& key = o.key;
+  if (r.has(key)) marks[r.path(key)] = r.mark(key);
+  auto check_range = [&](double x) {
+    if (r.has(key) && !in_range(o, x, facts.dim)) r.require(false, key, "expected " + o.range_text() + ", got " + num(x));
+  };
+  switch (o.type) {
+    case OptionType::number:
+      v.number = o.required ? r.number(key).value_or(0.0) : r.number(key, number_default(o, facts));
+      check_range(v.number);
+      break;
+    case OptionType::integer:
+      v.integer = r.integer(key, static_cast<long long>(number_default(o, facts)));
+      check_range(static_cast<double>(v.integer));
+      break;
+    case OptionType::boolean:
+      v.flag = r.boolean(key, o.default_value == "true");
+      break;
+    case OptionType::choice:
+      v.word = r.choice(key, o.choices, o.default_of ? o.default_of(facts) : o.default_value);
+      break;
+    case OptionType::vector:
+      v.vec = r.vec(key, o.required).value_or(Vec::Zero());
+      break;
+    case OptionType::materials: {
+      if (o.required && !r.has(key)) r.require(false, key, "missing required key (a list of material names)");
+      for (const auto& name : r.strings(key, {})) {
+        const int m = material_index(r, key, name, facts.materials);
+        if (m >= 0) v.materials.push_back(m);
+      }
+      if (o.list_size > 0 && r.has(key) && r.raw(key).IsSequence() && r.raw(key).size() != o.list_size)
+        r.require(false, key, "expected " + num(static_cast<double>(o.list_size)) + " material names");
+      break;
+    }
+    case OptionType::auto_or_number: {
+      // `auto` is kept as the word in the resolved scene, so it reads back as it was.
+      const YAML::Node given = r.raw(key);
+      double x = 0.0;
+      if (!r.has(key) || (given.IsScalar() && given.Scalar() == "auto")) {
+        r.touch(key);
+        v.automatic = true;
+        r.out()[key] = "auto";
+      } else if (given.IsScalar() && YAML::convert<double>::decode(given, x)) {
+        v.number = r.maybe_number(key).value_or(0.0);
+        check_range(v.number);
+      } else {
+        r.touch(key);
+        r.require(false, key, "expected auto (" + o.auto_means + ") or a number " +
+                                  o.range_text() + ", got " + describe(given));
+      }
+      break;
+    }
+    case OptionType::table: {
+      r.touch(key);
+      const YAML::Node rows = r.raw(key);
+      YAML::Node out(YAML::NodeType::Sequence);
+      if (!rows.IsSequence()) {
+        std::string keys;
+        for (const OptionSpec& c : o.row) keys += (keys.empty() ? "" : ", ") + c.key;
+        r.require(false, key, "expected a list of {" + keys + "}");
+      } else {
+        for (std::size_t q = 0; q < rows.size(); ++q) {
+          YAML::Node ro(YAML::NodeType::Map);
+          MapReader row(r.errors(), rows[q], r.path(key) + "[" + num(static_cast<double>(q)) + "]", ro, r.dim());
+          v.rows.emplace_back();
+          read_options(row, o.row, facts, v.rows.back(), marks);
+          row.finish();
+          out.push_back(ro);
+        }
+      }
+      r.out()[key] = out;
+      break;
+    }
+  }
+}
+
+void read_options(MapReader& r, const std::vector<OptionSpec>& specs, const SceneFacts& facts, OptionValues& values,
+                  Marks& marks) {
+  for (const OptionSpec& o : specs) read_option(r, o, facts, values.values[o.key], marks);
+}
+
+// The effects section: a map name -> options, or a list of names and one-key maps. Each entry
+// is read by the options its declaration lists (physics/registry.hpp). `where`: each effect's
+// key; `marks`: each option given.
+void read_effects(MapReader& top, Scene& sc, SceneFacts& facts, std::map<std::string, YAML::Mark>& where, Marks& marks) {
   if (!top.has("effects")) {
     top.out()["effects"] = YAML::Node(YAML::NodeType::Map);
     return;
   }
   top.touch("effects");
   const YAML::Node raw = top.raw("effects");
-  // Either a map name -> options, or a list of names / single-key maps.
   std::vector<std::pair<YAML::Node, YAML::Node>> entries;
   if (raw.IsMap()) {
     MapReader dup(top.errors(), raw, "effects", YAML::Node(YAML::NodeType::Map));  // duplicates
@@ -418,15 +527,13 @@ void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& 
   } else if (!raw.IsNull()) {
     top.errors().add(raw.Mark(), "effects", "expected a map or list of effects, got " + describe(raw));
   }
-  // Density diffusion form by default: MODEL.md section 3's fluctuation form for plain kernels,
-  // except under a body force, where diffusing rho - rho0 works against the hydrostatic density
-  // (the tank's bottom pressure drifts 10 % in 100 periods) and the Antuono form is used; RK
-  // kernels always use the Antuono form. (With the split density update the Antuono form for a
-  // plain kernel without a body force let a long periodic run gain energy; with the leapfrog
-  // update it no longer does: tests/stability/README.md, coincident pair.)
-  bool body_force = false;
-  for (const auto& [key, opts] : entries) body_force = body_force || key.Scalar() == "gravity" || key.Scalar() == "body_force";
-  const std::string default_form = sc.rk_order >= 1 || body_force ? "antuono" : "fluctuation";
+  // Every name first: a default may depend on which other effects are listed.
+  for (const auto& [key, opts] : entries)
+    if (find_effect(key.Scalar()) && !where.count(key.Scalar())) {
+      where[key.Scalar()] = key.Mark();
+      facts.effects.push_back({key.Scalar(), {}});
+    }
+  where.clear();
   YAML::Node out(YAML::NodeType::Map);
   for (const auto& [key, opts] : entries) {
     const std::string name = key.Scalar();
@@ -435,169 +542,28 @@ void read_effects(MapReader& top, Scene& sc, std::map<std::string, YAML::Mark>& 
       top.errors().add(key.Mark(), path, "effect listed twice");
       continue;
     }
-    where[name] = key.Mark();
-    YAML::Node o(YAML::NodeType::Map);
-    MapReader r(top.errors(), opts, path, o, sc.dim);
-    fx.names.push_back(name);
-    if (name == "continuity") {
-      fx.continuity = true;
-      // `auto` (the default): 0.1 h c / 3 with each material's sound speed, marked by a
-      // negative value; the resolved scene keeps the word, so it reads back as it was.
-      const YAML::Node given = r.raw("diffusion");
-      if (!r.has("diffusion") || (given.IsScalar() && given.Scalar() == "auto")) {
-        r.touch("diffusion");
-        fx.fluid.diffusion = -1.0;
-        o["diffusion"] = "auto";
-      } else if (double x = 0.0; given.IsScalar() && YAML::convert<double>::decode(given, x)) {
-        const auto d = r.maybe_number("diffusion");
-        fx.fluid.diffusion = d.value_or(-1.0);
-        r.require(!d || *d >= 0.0, "diffusion", "expected >= 0, got " + num(d.value_or(0.0)));
-      } else {
-        r.touch("diffusion");
-        r.require(false, "diffusion",
-                  "expected auto (0.1 h c / 3 per material) or a number >= 0, got " + describe(given));
-      }
-      const std::string form = r.choice("form", {"antuono", "fluctuation"}, default_form);
-      fx.fluid.antuono = form != "fluctuation";
-      r.require(!(form == "fluctuation" && sc.rk_order >= 1), "form",
-                "RK1/RK2 kernels use the antuono form");
-      const std::string update = r.choice("update", {"leapfrog", "split"}, "leapfrog");
-      fx.continuity_split = update == "split";
-      fx.fluid.continuity = fx.continuity_split;
-    } else if (name == "summation") {
-      fx.summation = true;
-      fx.summation_settings.same_mass = r.boolean("same_mass", false);
-    } else if (name == "pressure") {
-      fx.pressure = true;
-      fx.fluid.pressure = true;
-      fx.cfl = r.number("cfl", 0.25);
-      r.require(fx.cfl > 0.0 && fx.cfl <= 1.0, "cfl", "expected 0 < cfl <= 1");
-    } else if (name == "viscosity") {
-      fx.viscosity = true;
-      fx.fluid.viscous = true;
-      fx.c_visc = r.number("c_visc", 0.125);
-      r.require(fx.c_visc > 0.0 && fx.c_visc <= 1.0, "c_visc", "expected 0 < c_visc <= 1");
-    } else if (name == "artificial_viscosity") {
-      fx.artificial_viscosity = true;
-      fx.fluid.artificial_viscosity = true;
-      fx.fluid.av_coefficient = r.number("coefficient").value_or(0.0);
-      r.require(fx.fluid.av_coefficient >= 0.0, "coefficient", "expected >= 0");
-      fx.fluid.av_reconstruct = r.boolean("reconstruct", true);
-      fx.fluid.av_walls = r.boolean("walls", false);
-    } else if (name == "walls") {
-      fx.walls = true;
-      fx.fluid.walls = true;
-      fx.wall_no_tension = r.boolean("no_tension", true);
-    } else if (name == "surface") {
-      fx.surface = true;
-      fx.surface_settings.divr_threshold = r.number("divr_threshold", sc.dim == 2 ? 1.5 : 2.5);
-      fx.surface_settings.splash_coordination =
-          static_cast<int>(r.integer("splash_coordination", sc.dim == 2 ? 4 : 8));
-      r.require(fx.surface_settings.divr_threshold > 0.0 &&
-                    fx.surface_settings.divr_threshold < sc.dim,
-                "divr_threshold", "expected 0 < divr_threshold < dimension");
-    } else if (name == "shifting") {
-      fx.shifting = true;
-    } else if (name == "heat_conduction") {
-      fx.heat_conduction = true;
-      fx.harmonic_conductivity = r.choice("mean", {"arithmetic", "harmonic"}, "arithmetic") == "harmonic";
-      fx.c_heat = r.number("c_heat", 0.1);
-      r.require(fx.c_heat > 0.0 && fx.c_heat <= 1.0, "c_heat", "expected 0 < c_heat <= 1");
-    } else if (name == "phase_change") {
-      fx.phase_change = true;
-      fx.phase_band = r.number("temperature_band", 0.0);
-      r.require(fx.phase_band >= 0.0, "temperature_band", "expected >= 0");
-    } else if (name == "heating") {
-      fx.heating = true;
-      fx.heating_rate = r.number("rate").value_or(0.0);
-      fx.heating_surface_only = r.boolean("surface_only", false);
-      for (const auto& m : r.strings("materials", {})) {
-        int idx = -1;
-        for (std::size_t k = 0; k < sc.materials.size(); ++k)
-          if (sc.materials[k].name == m) idx = static_cast<int>(k);
-        if (idx < 0) r.require(false, "materials", "unknown material '" + m + "'");
-        else fx.heating_materials.push_back(idx);
-      }
-    } else if (name == "bonds") {
-      fx.bonds = true;
-    } else if (name == "rheo_solid") {
-      fx.rheo_solid = true;
-      const int n = static_cast<int>(sc.materials.size());
-      fx.contact.n = n;
-      fx.contact.laws.assign(static_cast<std::size_t>(n * n), ContactLaw{});
-      fx.contact.set.assign(static_cast<std::size_t>(n * n), 0);
-      const bool arithmetic = r.choice("mixing", {"geometric", "arithmetic"}, "geometric") == "arithmetic";
-      r.touch("pairs");
-      const YAML::Node pairs = r.raw("pairs");
-      YAML::Node po(YAML::NodeType::Sequence);
-      if (!pairs.IsSequence()) {
-        r.require(false, "pairs", "expected a list of {materials: [a, b], k, cutoff, damping}");
-      } else {
-        for (std::size_t q = 0; q < pairs.size(); ++q) {
-          YAML::Node o1(YAML::NodeType::Map);
-          MapReader pr(top.errors(), pairs[q], r.path("pairs") + "[" + num(q) + "]", o1, sc.dim);
-          const auto names = pr.strings("materials", {});
-          ContactLaw law;
-          law.k = pr.number("k").value_or(0.0);
-          law.r_c = pr.number("cutoff").value_or(0.0);
-          law.gamma = pr.number("damping", 0.0);
-          pr.require(law.k >= 0.0, "k", "expected >= 0");
-          pr.require(law.r_c > 0.0, "cutoff", "expected > 0");
-          pr.require(sc.support_radius <= 0.0 || law.r_c <= sc.support_radius, "cutoff",
-                     "expected <= kernel.support_radius (contacts are found among neighbours)");
-          pr.require(law.gamma >= 0.0, "damping", "expected >= 0");
-          int idx[2] = {-1, -1};
-          if (names.size() != 2) pr.require(false, "materials", "expected two material names");
-          for (std::size_t a = 0; a < names.size() && a < 2; ++a) {
-            for (std::size_t m = 0; m < sc.materials.size(); ++m)
-              if (sc.materials[m].name == names[a]) idx[a] = static_cast<int>(m);
-            if (idx[a] < 0) pr.require(false, "materials", "unknown material '" + names[a] + "'");
-          }
-          if (idx[0] >= 0 && idx[1] >= 0) {
-            for (const auto& ab : {std::make_pair(idx[0], idx[1]), std::make_pair(idx[1], idx[0])}) {
-              const auto at_ab = static_cast<std::size_t>(ab.first * n + ab.second);
-              fx.contact.laws[at_ab] = law;
-              fx.contact.set[at_ab] = 1;
-            }
-          }
-          pr.finish();
-          po.push_back(o1);
-        }
-      }
-      o["pairs"] = po;
-      fx.contact.mix(arithmetic);
-    } else if (name == "gravity" || name == "body_force") {
-      BodyForceSettings b;
-      b.label = name;
-      b.acceleration = r.vec("acceleration", true).value_or(Vec::Zero());
-      if (name == "body_force") {
-        const auto mats = r.strings("materials", {});
-        for (const auto& m : mats) {
-          int idx = -1;
-          for (std::size_t k = 0; k < sc.materials.size(); ++k)
-            if (sc.materials[k].name == m) idx = static_cast<int>(k);
-          if (idx < 0) {
-            std::vector<std::string> names;
-            for (const auto& mm : sc.materials) names.push_back(mm.name);
-            std::string msg = "unknown material '" + m + "'";
-            const auto near = did_you_mean(m, names);
-            if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-            r.require(false, "materials", msg);
-          } else {
-            b.materials.push_back(idx);
-          }
-        }
-      }
-      fx.body_forces.push_back(b);
-    } else {
+    const EffectSpec* spec = find_effect(name);
+    if (!spec) {
+      const auto& missing = effects_not_built();
       std::string msg = "unknown effect";
-      const auto near = did_you_mean(name, effect_names());
-      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      if (std::find(missing.begin(), missing.end(), name) != missing.end()) {
+        msg = "this rheo was built without heat and solids (RHEO_WITH_THERMAL_SOLIDS=OFF)";
+      } else if (const auto near = did_you_mean(name, effect_names()); !near.empty()) {
+        msg += " (did you mean '" + near + "'?)";
+      }
       top.errors().add(key.Mark(), path, msg);
       continue;
     }
+    where[name] = key.Mark();
+    YAML::Node o(YAML::NodeType::Map);
+    MapReader r(top.errors(), opts, path, o, sc.dim);
+    ListedEffect listed{name, {}};
+    read_options(r, spec->options, facts, listed.options, marks);
     r.finish();
     out[name] = o;
+    for (ListedEffect& e : facts.effects)
+      if (e.name == name) e.options = listed.options;
+    sc.effects.push_back(std::move(listed));
   }
   top.out()["effects"] = out;
 }
@@ -819,9 +785,14 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     resolved["materials"] = o;
   }
 
+  for (const Material& m : sc.materials) sc.melt_temperature_given.push_back(melting_materials.count(m.name) > 0);
+
   // effects
   std::map<std::string, YAML::Mark> effect_at;
-  read_effects(top, sc, effect_at);
+  Marks option_at;
+  SceneFacts facts = scene_facts(sc);
+  read_effects(top, sc, facts, effect_at, option_at);
+  const bool thermal = facts.needs(Field::thermal);
 
   // bodies
   std::vector<bool> body_geometry_ok;
@@ -936,7 +907,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
           r.require(b.mass > 0.0, "mass", "expected > 0, got " + num(b.mass));
         }
         b.hydrostatic = r.boolean("hydrostatic", false);
-        if (sc.effects.thermal()) {
+        if (thermal) {
           if (r.raw("temperature").IsMap()) {
             r.touch("temperature");
             YAML::Node to(YAML::NodeType::Map);
@@ -958,7 +929,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
           }
           b.hold_temperature = r.boolean("hold_temperature", false);
         }
-        r.require(!(b.hydrostatic && sc.effects.body_forces.empty()), "hydrostatic",
+        r.require(!(b.hydrostatic && !facts.has("gravity") && !facts.has("body_force")), "hydrostatic",
                   "needs effect 'gravity' (or 'body_force') for the pressure profile");
         r.require(!(b.motion == Motion::fixed && b.velocity.kind == VelocitySpec::Kind::constant &&
                     !b.velocity.value.isZero()),
@@ -1048,9 +1019,8 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
               "expected > 0, got " + std::to_string(sc.output.thermo_every));
     sc.output.log_every = r.integer("log_every", -1);
     std::vector<std::string> default_fields = {"velocity", "density", "pressure", "phase", "material", "id"};
-    if (sc.effects.thermal())
-      default_fields.insert(default_fields.end(), {"temperature", "energy", "liquid_fraction"});
-    if (sc.effects.bonds) default_fields.push_back("bond_count");
+    if (thermal) default_fields.insert(default_fields.end(), {"temperature", "energy", "liquid_fraction"});
+    if (facts.needs(Field::bonds)) default_fields.push_back("bond_count");
     sc.output.fields = r.strings("fields", default_fields);
     sc.output.bonds_as_lines = r.boolean("bonds_as_lines", false);
     sc.output.formats = r.strings("formats", {"vtu"});
@@ -1069,7 +1039,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
       c.finish();
       o["checkpoint"] = co;
     }
-    r.require(!sc.output.bonds_as_lines || sc.effects.bonds, "bonds_as_lines", "needs effect 'bonds'");
+    r.require(!sc.output.bonds_as_lines || facts.needs(Field::bonds), "bonds_as_lines", "needs effect 'bonds'");
     for (const auto& f : sc.output.fields) {
       const auto& known = known_output_fields();
       if (std::find(known.begin(), known.end(), f) == known.end()) {
@@ -1111,100 +1081,33 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
   top.finish();
 
   // ---- contradictions and missing inputs ------------------------------------------------
-  const EffectsSpec& fx = sc.effects;
-  auto at = [&](const std::string& name) {
-    auto it = effect_at.find(name);
-    return it == effect_at.end() ? top.mark("effects") : it->second;
+  // The rules of each listed effect (its declaration's check), placed at the key they are about:
+  // an option given in the scene, the effect's name, a material's name, or the effects section.
+  facts = scene_facts(sc);
+  RuleReport report;
+  report.add = [&](const std::string& path, const std::string& message) {
+    YAML::Mark at = top.mark("effects");
+    if (auto it = option_at.find(path); it != option_at.end()) {
+      at = it->second;
+    } else if (path.rfind("effects.", 0) == 0) {
+      const std::string name = path.substr(8, path.find_first_of(".[", 8) - 8);
+      if (auto e = effect_at.find(name); e != effect_at.end()) at = e->second;
+    } else if (path.rfind("materials.", 0) == 0) {
+      const std::string name = path.substr(10, path.find('.', 10) - 10);
+      if (auto m = material_at.find(name); m != material_at.end()) at = m->second;
+    }
+    errors.add(at, path, message);
   };
-  if (fx.continuity && fx.summation)
-    errors.add(at("summation"), "effects.summation",
-               "density comes from either 'continuity' or 'summation', not both");
-  if (fx.pressure && !fx.continuity && !fx.summation)
-    errors.add(at("pressure"), "effects.pressure",
-               "needs a density: add effect 'continuity' or 'summation'");
-  if (fx.artificial_viscosity && !fx.pressure)
-    errors.add(at("artificial_viscosity"), "effects.artificial_viscosity",
-               "acts through the pressure term: add effect 'pressure'");
-  if (fx.walls && !fx.pressure && !fx.viscosity)
-    errors.add(at("walls"), "effects.walls", "needs 'pressure' or 'viscosity' to act on");
-  bool has_fluid = false, has_solid = false;
-  for (const auto& b : sc.bodies) {
-    has_fluid = has_fluid || b.phase == Phase::fluid;
-    has_solid = has_solid || b.phase == Phase::solid;
-  }
-  if (fx.walls && !has_solid)
-    errors.add(at("walls"), "effects.walls", "the scene has no solid body to act as a wall");
-  if (has_fluid && has_solid && (fx.pressure || fx.viscosity) && !fx.walls)
-    errors.add(top.mark("effects"), "effects",
-               "fluid meets solid bodies: add effect 'walls' so solids push back on the fluid");
-  // Walls (bodies that are not free) never change phase; only free materials need phase data.
+  check_effects(facts, report);
+  // A material law that needs an effect.
   std::vector<bool> free_material(sc.materials.size(), false);
-  // A body's material index is valid only when its material was found (else already reported).
-  auto material_of = [&](const BodySpec& b) {
-    return b.material < static_cast<int>(sc.materials.size()) ? static_cast<std::size_t>(b.material)
-                                                                : sc.materials.size();
-  };
-  for (const auto& b : sc.bodies)
-    if (b.motion == Motion::free && material_of(b) < sc.materials.size()) free_material[material_of(b)] = true;
-  for (std::size_t k = 0; k < sc.materials.size(); ++k) {
-    const Material& m = sc.materials[k];
-    if (!free_material[k]) continue;
-    if (m.eos.type == EosType::ideal_gas && !fx.thermal())
-      errors.add(eos_type_at[m.name], "materials." + m.name + ".eos.type",
+  for (const BodyFacts& b : facts.bodies)
+    if (b.motion == Motion::free && static_cast<std::size_t>(b.material) < sc.materials.size())
+      free_material[static_cast<std::size_t>(b.material)] = true;
+  for (std::size_t k = 0; k < sc.materials.size(); ++k)
+    if (free_material[k] && sc.materials[k].eos.type == EosType::ideal_gas && !thermal)
+      errors.add(eos_type_at[sc.materials[k].name], "materials." + sc.materials[k].name + ".eos.type",
                  "ideal_gas needs the specific energy: add effect 'heat_conduction', 'phase_change' or 'heating'");
-    if (fx.phase_change && !melting_materials.count(m.name))
-      errors.add(material_at[m.name], "materials." + m.name,
-                 "effect 'phase_change' needs melt_temperature for every material of a free body");
-    if (fx.phase_change && m.thermal.latent_heat <= 0.0 && fx.phase_band <= 0.0)
-      errors.add(at("phase_change"), "effects.phase_change",
-                 "material '" + m.name + "' has no latent heat: give latent_heat > 0 or temperature_band > 0 "
-                 "(the hysteresis band that keeps particles from flipping back and forth)");
-  }
-  // Which materials can be solid (a solid free body, or a fluid that can freeze).
-  // Walls (fixed or driven solid bodies) meet free solids but never each other.
-  std::vector<bool> can_be_solid(sc.materials.size(), false), wall(sc.materials.size(), false);
-  for (const auto& b : sc.bodies) {
-    if (material_of(b) == sc.materials.size()) continue;
-    if (b.motion == Motion::free && (b.phase == Phase::solid || fx.phase_change)) can_be_solid[material_of(b)] = true;
-    if (b.motion != Motion::free && b.phase == Phase::solid) wall[material_of(b)] = true;
-  }
-  if (fx.bonds)
-    for (std::size_t k = 0; k < sc.materials.size(); ++k)
-      if (can_be_solid[k] && sc.materials[k].bond.radius <= 0.0)
-        errors.add(material_at[sc.materials[k].name], "materials." + sc.materials[k].name + ".bond",
-                   "effect 'bonds' needs bond parameters (stiffness, radius, ...) for a material that is or becomes solid");
-  if (fx.rheo_solid) {
-    const int n = fx.contact.n;
-    for (int a = 0; a < n; ++a)
-      for (int b = a; b < n; ++b) {
-        const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-        const bool meets = (can_be_solid[ua] && (can_be_solid[ub] || wall[ub])) ||
-                           (can_be_solid[ub] && wall[ua]);
-        const bool given = fx.contact.at(a, b).r_c > 0.0;
-        const std::string pair = sc.materials[static_cast<std::size_t>(a)].name + "-" + sc.materials[static_cast<std::size_t>(b)].name;
-        if (meets && !given)
-          errors.add(at("rheo_solid"), "effects.rheo_solid.pairs",
-                     "no coefficients for the pair " + pair + ", which can meet as solids (set it; between two free materials, setting both of their own pairs also works, by mixing)");
-        if (!meets && fx.contact.set[static_cast<std::size_t>(a * n + b)])
-          errors.add(at("rheo_solid"), "effects.rheo_solid.pairs",
-                     "coefficients for the pair " + pair + ", which never meets as solids");
-      }
-  }
-  if (fx.heat_conduction && !sc.materials.empty()) {
-    bool conducts = false;
-    for (const auto& m : sc.materials) conducts = conducts || m.thermal.conductivity > 0.0;
-    if (!conducts)
-      errors.add(at("heat_conduction"), "effects.heat_conduction",
-                 "no material has conductivity > 0, so nothing would conduct: give a material's "
-                 "conductivity");
-  }
-  if (fx.heating && fx.heating_surface_only && !fx.surface)
-    errors.add(at("heating"), "effects.heating.surface_only", "needs effect 'surface' to know which particles are on the surface");
-  if (fx.bonds && fx.phase_change == false) {
-    bool any = false;
-    for (std::size_t k = 0; k < can_be_solid.size(); ++k) any = any || can_be_solid[k];
-    if (!any) errors.add(at("bonds"), "effects.bonds", "no free solid body to bond");
-  }
   if (sc.rk_order >= 0 && sc.kernel_base != KernelBase::quintic)
     errors.add(top.mark("kernel"), "kernel", "RK kernels correct the quintic spline");
 
@@ -1317,6 +1220,27 @@ Scene load_scene_text(const std::string& text, const std::string& name,
       }
     throw SceneError(messages);
   }
+}
+
+const OptionValues* Scene::effect(const std::string& name) const {
+  for (const ListedEffect& e : effects)
+    if (e.name == name) return &e.options;
+  return nullptr;
+}
+
+SceneFacts scene_facts(const Scene& sc) {
+  SceneFacts f;
+  f.dim = sc.dim;
+  f.domain = sc.domain;
+  f.kernel = sc.kernel_base;
+  f.rk_order = sc.rk_order;
+  f.z_min = sc.z_min;
+  f.support_radius = sc.support_radius;
+  f.materials = sc.materials;
+  f.melt_temperature_given = sc.melt_temperature_given;
+  for (const BodySpec& b : sc.bodies) f.bodies.push_back({b.material, b.phase, b.motion});
+  f.effects = sc.effects;
+  return f;
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {

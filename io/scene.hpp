@@ -8,10 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "physics/effects.hpp"
-#include "physics/kernels.hpp"
 #include "physics/material.hpp"
-#include "physics/solids.hpp"
+#include "physics/registry.hpp"
+#include "solver/kernels.hpp"
 #include "solver/neighbors.hpp"
 #include "solver/simulation.hpp"
 
@@ -61,30 +60,6 @@ struct BodySpec {
   bool allow_overlap = false;     // may share space with other bodies (refused otherwise)
 };
 
-struct EffectsSpec {
-  std::vector<std::string> names;  // as listed, for logs
-  bool continuity = false, summation = false, pressure = false, viscosity = false;
-  bool continuity_split = false;  // effects.continuity.update: split (MODEL.md section 10 as written)
-  bool artificial_viscosity = false, walls = false, surface = false, shifting = false;
-  SummationSettings summation_settings;
-  FluidForceSettings fluid;
-  SurfaceSettings surface_settings;
-  double cfl = 0.25;
-  double c_visc = 0.125;
-  bool wall_no_tension = true;
-  std::vector<BodyForceSettings> body_forces;
-  bool heat_conduction = false, harmonic_conductivity = false, phase_change = false;
-  double c_heat = 0.1;
-  double phase_band = 0.0;  // temperature band for phase flips when latent_heat = 0
-  bool heating = false;
-  double heating_rate = 0.0;
-  bool heating_surface_only = false;
-  std::vector<int> heating_materials;
-  bool thermal() const { return heat_conduction || phase_change || heating; }
-  bool bonds = false, rheo_solid = false;
-  ContactTable contact;
-};
-
 struct OutputSpec {
   std::int64_t every_steps = -1;  // frame interval in steps, or
   double every_time = -1.0;       // in time
@@ -110,11 +85,15 @@ struct Scene {
   int z_min = 0;
   std::vector<Material> materials;
   std::vector<BodySpec> bodies;
-  EffectsSpec effects;
+  std::vector<ListedEffect> effects;         // as listed, with their options (physics/registry.hpp)
+  std::vector<bool> melt_temperature_given;  // per material
   TimeSettings time;
   OutputSpec output;
   NumericsSettings numerics;
   YAML::Node resolved;
+
+  // The options of a listed effect, or nullptr when the scene does not list it.
+  const OptionValues* effect(const std::string& name) const;
 };
 
 // Thrown when a scene has errors; what() holds every message, one per line.
@@ -127,6 +106,9 @@ struct SceneError : InputError {
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 Scene load_scene_text(const std::string& text, const std::string& name,
                       const std::vector<std::string>& overrides = {});
+
+// What the effects may know of a scene (physics/registry.hpp).
+SceneFacts scene_facts(const Scene& scene);
 
 // The names of every output field a scene may list.
 const std::vector<std::string>& known_output_fields();

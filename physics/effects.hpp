@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/material.hpp"
 #include "physics/rk.hpp"
 #include "solver/effect.hpp"
 
@@ -23,7 +24,6 @@ class DensitySummation final : public Effect {
   unsigned stages() const override { return kPreForce; }
   void allocate(Particles& p) const override { p.allocate(Field::density); }
   void pre_force(State& st) override;
-  void diagnostics(const State& st, Diagnostics& d) const override;
 
  private:
   SummationSettings s_;
@@ -37,7 +37,7 @@ class RKCorrection final : public Effect {
   unsigned stages() const override { return kPreForce; }
   void allocate(Particles& p) const override { p.allocate(Field::rk); }
   void pre_force(State& st) override;
-  void diagnostics(const State&, Diagnostics& d) const override;
+  void diagnostics(const State&, std::vector<double>& d) const override;
 
  private:
   RKSettings s_;
@@ -48,15 +48,18 @@ class RKCorrection final : public Effect {
 // P of fluid particles from their density; each material's own law.
 class Pressure final : public Effect {
  public:
+  Pressure(std::vector<Material> materials, double cfl) : materials_(std::move(materials)), cfl_(cfl) {}
   std::string name() const override { return "pressure"; }
   unsigned stages() const override { return kPreForce; }
   bool needs_neighbors() const override { return false; }
   void allocate(Particles& p) const override { p.allocate(Field::pressure); }
   void pre_force(State& st) override;
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
-  void diagnostics(const State& st, Diagnostics& d) const override;
+  void diagnostics(const State& st, std::vector<double>& d) const override;
 
-  double cfl = 0.25;  // Courant number (c + v) dt / hh
+ private:
+  std::vector<Material> materials_;
+  double cfl_;  // Courant number (c + v) dt / hh
 };
 
 // ---- gradients ---------------------------------------------------------------------------
@@ -89,6 +92,7 @@ class Gradients final : public Effect {
 // ---- viscosity law -----------------------------------------------------------------------
 class Viscosity final : public Effect {
  public:
+  Viscosity(std::vector<ViscosityLaw> laws, double c_visc) : laws_(std::move(laws)), c_visc_(c_visc) {}
   std::string name() const override { return "viscosity"; }
   unsigned stages() const override { return kPreForce; }
   bool needs_neighbors() const override { return false; }
@@ -96,7 +100,9 @@ class Viscosity final : public Effect {
   void pre_force(State& st) override;
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
 
-  double c_visc = 0.125;
+ private:
+  std::vector<ViscosityLaw> laws_;  // per material
+  double c_visc_;                   // viscous bound dt <= c_visc hh^2 rho / eta
 };
 
 // ---- walls: interface reconstruction -----------------------------------------------------
@@ -104,6 +110,10 @@ class Viscosity final : public Effect {
 // pressure extrapolated from their fluid neighbours and give them a no-slip ghost velocity.
 class Walls final : public Effect {
  public:
+  // body_acceleration: what the body forces give each material (the fluid's hydrostatic
+  // gradient in the wall pressure).
+  Walls(std::vector<Material> materials, std::vector<Vec> body_acceleration, bool no_tension)
+      : materials_(std::move(materials)), body_acceleration_(std::move(body_acceleration)), no_tension_(no_tension) {}
   std::string name() const override { return "walls"; }
   unsigned stages() const override { return kPreForce; }
   void allocate(Particles& p) const override {
@@ -115,7 +125,10 @@ class Walls final : public Effect {
   // Its sums over a solid i's pairs take W from the list when the list keeps it, else compute it.
   bool reads_fixed_solid_rows(bool values_kept) const override { return values_kept; }
 
-  bool no_tension = true;
+ private:
+  std::vector<Material> materials_;
+  std::vector<Vec> body_acceleration_;  // per material
+  bool no_tension_;                     // wall pressure clamped at >= 0
 };
 
 // ---- momentum and continuity -------------------------------------------------------------
@@ -138,7 +151,7 @@ struct FluidForceSettings {
 };
 class FluidForces final : public Effect {
  public:
-  explicit FluidForces(FluidForceSettings s) : s_(s) {}
+  FluidForces(FluidForceSettings s, std::vector<Material> materials) : s_(s), materials_(std::move(materials)) {}
   std::string name() const override { return "fluid_forces"; }
   unsigned stages() const override { return kForce | (s_.continuity ? kDensityRate : 0u); }
   void allocate(Particles& p) const override {
@@ -154,6 +167,7 @@ class FluidForces final : public Effect {
   template <int D>
   void force(State& st);
   FluidForceSettings s_;
+  std::vector<Material> materials_;
   std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 
@@ -171,7 +185,7 @@ struct ContinuitySettings {
 };
 class Continuity final : public Effect {
  public:
-  explicit Continuity(ContinuitySettings s) : s_(s) {}
+  Continuity(ContinuitySettings s, std::vector<Material> materials) : s_(s), materials_(std::move(materials)) {}
   std::string name() const override { return "continuity"; }
   unsigned stages() const override { return kPreDrift; }
   void allocate(Particles& p) const override { p.allocate(Field::density); }
@@ -182,6 +196,7 @@ class Continuity final : public Effect {
   template <int D>
   void advance(State& st);
   ContinuitySettings s_;
+  std::vector<Material> materials_;
   std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 
@@ -200,7 +215,7 @@ class SurfaceDetection final : public Effect {
     p.allocate(Field::coordination);
   }
   void pre_force(State& st) override;
-  void diagnostics(const State& st, Diagnostics& d) const override;
+  void diagnostics(const State& st, std::vector<double>& d) const override;
 
  private:
   template <int D>

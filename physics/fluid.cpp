@@ -22,10 +22,11 @@ class ContinuityRate {
  public:
   using V = VecD<D>;
   // `diffusion` is the scene's xi; < 0: the delta-SPH default 0.1 h c / 3 of i's material.
-  ContinuityRate(const State& st, const KernelGradient& grad, std::size_t i, double diffusion, bool antuono)
+  ContinuityRate(const State& st, const std::vector<Material>& materials, const KernelGradient& grad,
+                 std::size_t i, double diffusion, bool antuono)
       : grad_(grad),
         xi_(diffusion >= 0.0 ? diffusion
-                             : 0.1 * st.kernel.support() * st.materials[static_cast<std::size_t>(st.p.material[i])].c / 3.0),
+                             : 0.1 * st.kernel.support() * materials[static_cast<std::size_t>(st.p.material[i])].c / 3.0),
         antuono_(antuono),
         plain_(grad.plain(i)),
         grho_i_(antuono ? head<D>(st.p.grad_rho[i]) : V::Zero()) {}
@@ -133,8 +134,6 @@ void DensitySummation::pre_force(State& st) {
   });
 }
 
-void DensitySummation::diagnostics(const State&, Diagnostics&) const {}
-
 // ---- reproducing kernel ----------------------------------------------------------------
 void RKCorrection::pre_force(State& st) {
   std::vector<double> volume(st.p.size());
@@ -142,8 +141,8 @@ void RKCorrection::pre_force(State& st) {
   fallbacks_ = compute_rk_coefficients(st.p, volume, st.neighbors, st.kernel, s_);
 }
 
-void RKCorrection::diagnostics(const State&, Diagnostics& d) const {
-  d.emplace_back("rk_fallbacks", static_cast<double>(fallbacks_));
+void RKCorrection::diagnostics(const State&, std::vector<double>& d) const {
+  d.push_back(static_cast<double>(fallbacks_));
 }
 
 // ---- equation of state -------------------------------------------------------------------
@@ -151,7 +150,7 @@ void Pressure::pre_force(State& st) {
   Particles& p = st.p;
   for_each_owned(p, [&](std::size_t i) {
     if (p.phase[i] != Phase::fluid) return;
-    const Material& mat = st.materials[static_cast<std::size_t>(p.material[i])];
+    const Material& mat = materials_[static_cast<std::size_t>(p.material[i])];
     p.P[i] = mat.eos.pressure(p.rho.empty() ? mat.rho0 : p.rho[i], p.e.empty() ? 0.0 : p.e[i]);
   });
 }
@@ -163,14 +162,14 @@ void Pressure::dt_bounds(const State& st, std::vector<DtBound>& b) const {
 #pragma omp parallel for schedule(static) reduction(max : c_max, v_max)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (p.phase[i] != Phase::fluid) continue;
-    c_max = std::max(c_max, st.materials[static_cast<std::size_t>(p.material[i])].c);
+    c_max = std::max(c_max, materials_[static_cast<std::size_t>(p.material[i])].c);
     v_max = std::max(v_max, p.v[i].norm());
   }
   if (c_max + v_max > 0.0)
-    b.push_back({"cfl", cfl * st.kernel.smoothing_length() / (c_max + v_max)});
+    b.push_back({"cfl", cfl_ * st.kernel.smoothing_length() / (c_max + v_max)});
 }
 
-void Pressure::diagnostics(const State& st, Diagnostics& d) const {
+void Pressure::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
   double err = 0.0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
@@ -178,7 +177,7 @@ void Pressure::diagnostics(const State& st, Diagnostics& d) const {
     const double rho0 = st.rho0(i);
     err = std::max(err, std::abs(p.rho[i] / rho0 - 1.0));
   }
-  d.emplace_back("max_density_error", err);
+  d.push_back(err);
 }
 
 // ---- gradients ---------------------------------------------------------------------------
@@ -202,7 +201,7 @@ void Viscosity::pre_force(State& st) {
   Particles& p = st.p;
   const bool have_grad = !p.grad_v.empty();
   for_each_owned(p, [&](std::size_t i) {
-    const ViscosityLaw& law = st.materials[static_cast<std::size_t>(p.material[i])].viscosity;
+    const ViscosityLaw& law = laws_[static_cast<std::size_t>(p.material[i])];
     // A constant law ignores the shear rate (grad v is there for the artificial viscosity).
     const double gd = have_grad && law.type != ViscosityType::constant ? formula::shear_rate(p.grad_v[i]) : 0.0;
     p.eta[i] = law.viscosity(gd);
@@ -219,7 +218,7 @@ void Viscosity::dt_bounds(const State& st, std::vector<DtBound>& b) const {
     const auto i = static_cast<std::size_t>(ii);
     if (p.phase[i] != Phase::fluid || p.eta[i] <= 0.0) continue;
     const double rho = p.rho.empty() ? st.rho0(i) : p.rho[i];
-    bound = std::min(bound, c_visc * hh * hh * rho / p.eta[i]);
+    bound = std::min(bound, c_visc_ * hh * hh * rho / p.eta[i]);
   }
   if (std::isfinite(bound)) b.push_back({"viscous", bound});
 }
@@ -242,7 +241,7 @@ void FluidForces::force(State& st) {
   const bool av = s_.artificial_viscosity && !p.rho.empty() && (!s_.av_reconstruct || !p.grad_v.empty());
   const bool continuity = s_.continuity && !p.drho.empty();
   const bool antuono = (s_.antuono || st.rk_order >= 1) && !p.grad_rho.empty();
-  const auto& mats = st.materials;
+  const auto& mats = materials_;
   const bool grad_rho = s_.density_gradient && !p.grad_rho.empty() && !p.rho.empty();
   const bool renorm = grad_rho && st.rk_order < 1;
   const bool grad_walls = !p.chi.empty();  // without walls, solid neighbours carry no fluid state
@@ -338,7 +337,7 @@ void FluidForces::force(State& st) {
       else bulk(std::false_type{});
       return;
     }
-    ContinuityRate<D> rate(st, grad, i, s_.diffusion, continuity && antuono);
+    ContinuityRate<D> rate(st, materials_, grad, i, s_.diffusion, continuity && antuono);
     DensityGradientSum<D> grho(st, i, renorm);
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors.j(i, q);
@@ -407,7 +406,7 @@ void Continuity::advance(State& st) {
   for_each_owned(p, [&](std::size_t i) {
     p.drho[i] = 0.0;
     if (p.motion[i] != Motion::free || p.phase[i] != Phase::fluid) return;
-    ContinuityRate<D> rate(st, grad, i, s_.diffusion, antuono);
+    ContinuityRate<D> rate(st, materials_, grad, i, s_.diffusion, antuono);
     const V xi = head<D>(p.x[i]), v_i = head<D>(p.v[i]);
     if (st.uniform_fluid(i)) {
       // The bulk (as in the force pass): no per-pair phase or material tests, raw arrays.

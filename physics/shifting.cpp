@@ -6,6 +6,7 @@
 #include "physics/gradient_pass.hpp"
 #include "solver/dim.hpp"
 #include "solver/loops.hpp"
+#include "physics/registry.hpp"
 
 namespace rheo {
 
@@ -71,6 +72,24 @@ void Shifting::post_drift(State& st) {
     p.v[i] += dt * (p.grad_v[i] * dv);
     if (rho) p.rho[i] += dt * p.grad_rho[i].dot(dv);
   });
+}
+
+// ---- declaration -------------------------------------------------------------------------
+EffectSpec shifting_spec() {
+  EffectSpec s;
+  s.name = "shifting";
+  s.summary = "Particle shifting (Lind et al. 2012 with Monaghan's tensile correction, scaled by the particle "
+              "speed): after the drift, particles move by `dt` times a shift velocity, and their velocity and "
+              "density are corrected with their gradients. Fluid, free particles only; with `surface` on, splash "
+              "particles are not shifted and surface particles lose the outward normal part of the shift. No "
+              "options.";
+  s.stages = kPreDrift | kPostDrift;
+  s.allocates = {Field::shifting, Field::velocity_grad, Field::density_grad};
+  s.reads_from_neighbours = {Field::density};
+  s.pair_sums = true;
+  s.reads_kernel_values = true;
+  s.create = [](const SceneFacts&, const OptionValues*, const std::vector<int>&) { return std::make_unique<Shifting>(); };
+  return s;
 }
 
 }  // namespace rheo

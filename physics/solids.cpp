@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "solver/loops.hpp"
+#include "physics/registry.hpp"
 
 namespace rheo {
 
@@ -199,7 +200,7 @@ void Bonds::dt_bounds(const State& st, std::vector<DtBound>& b) const {
   if (std::isfinite(bound)) b.push_back({"bonds", bound});
 }
 
-void Bonds::diagnostics(const State& st, Diagnostics& d) const {
+void Bonds::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
   std::vector<std::int64_t> index(index_of_id_.size(), -1);
   for (std::size_t i = 0; i < p.n_local; ++i) index[static_cast<std::size_t>(p.id[i])] = static_cast<std::int64_t>(i);
@@ -216,9 +217,9 @@ void Bonds::diagnostics(const State& st, Diagnostics& d) const {
       ++count;
     }
   }
-  d.emplace_back("bonds", static_cast<double>(count));
-  d.emplace_back("spring_energy", energy);
-  d.emplace_back("bonds_broken", static_cast<double>(broken_ / 2));
+  d.push_back(static_cast<double>(count));
+  d.push_back(energy);
+  d.push_back(static_cast<double>(broken_ / 2));
 }
 
 void SolidContact::force(State& st) {
@@ -251,7 +252,7 @@ void SolidContact::dt_bounds(const State& st, std::vector<DtBound>& b) const {
   if (k_max > 0.0 && std::isfinite(m_min)) b.push_back({"contact", c_spring * std::sqrt(m_min / k_max)});
 }
 
-void SolidContact::diagnostics(const State& st, Diagnostics& d) const {
+void SolidContact::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
   const bool bonded = !p.bonds.empty();
   double energy = 0.0;
@@ -264,7 +265,150 @@ void SolidContact::diagnostics(const State& st, Diagnostics& d) const {
       energy += t_.at(p.material[i], p.material[j]).energy((p.x[i] - p.x[j]).norm());
     }
   }
-  d.emplace_back("contact_energy", energy);
+  d.push_back(energy);
+}
+
+// ---- declarations ------------------------------------------------------------------------
+namespace {
+// The contact coefficients of every pair of materials: the listed pairs (both orders), then the
+// unset cross pairs mixed from the own pairs.
+ContactTable contact_table(const SceneFacts& sc, const OptionValues& o) {
+  ContactTable t;
+  const int n = static_cast<int>(sc.materials.size());
+  t.n = n;
+  t.laws.assign(static_cast<std::size_t>(n * n), ContactLaw{});
+  t.set.assign(static_cast<std::size_t>(n * n), 0);
+  for (const OptionValues& row : o.at("pairs").rows) {
+    const std::vector<int>& pair = row.at("materials").materials;
+    if (pair.size() != 2) continue;
+    ContactLaw law;
+    law.k = row.number("k");
+    law.r_c = row.number("cutoff");
+    law.gamma = row.number("damping");
+    for (const auto& ab : {std::make_pair(pair[0], pair[1]), std::make_pair(pair[1], pair[0])}) {
+      const auto at = static_cast<std::size_t>(ab.first * n + ab.second);
+      t.laws[at] = law;
+      t.set[at] = 1;
+    }
+  }
+  t.mix(o.word("mixing") == "arithmetic");
+  return t;
+}
+}  // namespace
+
+EffectSpec bonds_spec() {
+  EffectSpec s;
+  s.name = "bonds";
+  s.summary = "Bond springs between solid particles, with breaking; parameters from each material's `bond` map. "
+              "See [solid effects](#solid-effects). No options.";
+  s.stages = kPostDrift | kForce;
+  s.allocates = {Field::bonds};
+  s.pair_sums = true;
+  s.dt_bounds = {"bonds"};
+  s.columns = {{"bonds", "", "bonds held (each counted once)"},
+               {"spring_energy", "mass length^2/time^2", "elastic energy of the bonds", true},
+               {"bonds_broken", "", "bonds broken so far"}};
+  s.rules = {{"`bonds`, and a material that can be solid (see [solid effects](#solid-effects)) has no `bond` map",
+              "`materials.NAME.bond`",
+              "effect 'bonds' needs bond parameters (stiffness, radius, ...) for a material that is or becomes solid"},
+             {"`bonds` without `phase_change`, and no free body with `phase: solid`", "`effects.bonds`",
+              "no free solid body to bond"}};
+  s.check = [](const SceneFacts& sc, const OptionValues&, RuleReport& r) {
+    const std::vector<bool> solid = sc.can_be_solid();
+    bool any = false;
+    for (std::size_t k = 0; k < sc.materials.size(); ++k) {
+      any = any || solid[k];
+      if (solid[k] && sc.materials[k].bond.radius <= 0.0)
+        r.add("materials." + sc.materials[k].name + ".bond",
+              "effect 'bonds' needs bond parameters (stiffness, radius, ...) for a material that is or becomes solid");
+    }
+    if (!sc.has("phase_change") && !any) r.add("effects.bonds", "no free solid body to bond");
+  };
+  s.create = [](const SceneFacts& sc, const OptionValues*, const std::vector<int>& body_of_id) {
+    BondSettings b;
+    for (const auto& m : sc.materials) {
+      BondLaw l;
+      l.k = m.bond.stiffness;
+      l.critical_strain = m.bond.critical_strain;
+      l.gamma = m.bond.damping;
+      l.smooth = m.bond.smooth;
+      l.normalised = m.bond.normalised;
+      b.laws.push_back(l);
+      b.bond_radius.push_back(m.bond.radius);
+      b.material_names.push_back(m.name);
+    }
+    b.initial_body = body_of_id;
+    // Only free solid bodies start bonded; walls are boundaries.
+    for (std::size_t k = 0; k < b.initial_body.size(); ++k) {
+      const BodyFacts& body = sc.bodies[static_cast<std::size_t>(b.initial_body[k])];
+      if (body.motion != Motion::free || body.phase != Phase::solid) b.initial_body[k] = -1 - static_cast<int>(k);
+    }
+    b.thermal_bonding = sc.has("phase_change");
+    return std::make_unique<Bonds>(b);
+  };
+  return s;
+}
+
+EffectSpec rheo_solid_spec() {
+  EffectSpec s;
+  s.name = "rheo_solid";
+  s.summary = "Contact between solid particles that are not bonded (rheo/solid). See [solid effects](#solid-effects).";
+  OptionSpec pair_materials = materials_option("materials", "The pair; `[a, a]` for a material with itself.");
+  pair_materials.list_size = 2;
+  pair_materials.required = true;
+  pair_materials.default_doc = "";
+  OptionSpec cutoff = required_number("cutoff", "length", "`r_c`: contact acts for `r < r_c`.").above(0);
+  cutoff.range_doc = "`> 0` and `<= kernel.support_radius`";
+  OptionSpec pairs;
+  pairs.key = "pairs";
+  pairs.type = OptionType::table;
+  pairs.required = true;
+  pairs.doc = "One item per pair of materials (below).";
+  pairs.row = {pair_materials, required_number("k", "force/length", "Contact stiffness.").at_least(0), cutoff,
+               number_option("damping", "mass/time", "0", "`gamma`.").at_least(0)};
+  s.options = {choice_option("mixing", {"geometric", "arithmetic"},
+                             "Cutoff of an unset cross pair: geometric or arithmetic mean of the two own-pair cutoffs "
+                             "(`k` and `damping` are always mixed geometrically)."),
+               pairs};
+  s.stages = kForce;
+  s.allocates = {};
+  s.pair_sums = true;
+  s.dt_bounds = {"contact"};
+  s.columns = {{"contact_energy", "mass length^2/time^2", "potential energy of the contacts", true}};
+  s.rules = {{"`rheo_solid`, and a pair of materials that meets has no coefficients, given or mixed",
+              "`effects.rheo_solid.pairs`",
+              "no coefficients for the pair A-B, which can meet as solids (set it, or both of its own pairs for "
+              "mixing)"},
+             {"`rheo_solid`, and a listed pair never meets", "`effects.rheo_solid.pairs`",
+              "coefficients for the pair A-B, which never meets as solids"}};
+  s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
+    const auto& rows = o.at("pairs").rows;
+    for (std::size_t q = 0; q < rows.size(); ++q)
+      if (sc.support_radius > 0.0 && rows[q].number("cutoff") > sc.support_radius)
+        r.add("effects.rheo_solid.pairs[" + std::to_string(q) + "].cutoff",
+              "expected <= kernel.support_radius (contacts are found among neighbours)");
+    const ContactTable t = contact_table(sc, o);
+    const std::vector<bool> solid = sc.can_be_solid(), wall = sc.walls();
+    const int n = t.n;
+    for (int a = 0; a < n; ++a)
+      for (int b = a; b < n; ++b) {
+        const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+        const bool meets = (solid[ua] && (solid[ub] || wall[ub])) || (solid[ub] && wall[ua]);
+        const bool given = t.at(a, b).r_c > 0.0;
+        const std::string pair = sc.materials[ua].name + "-" + sc.materials[ub].name;
+        if (meets && !given)
+          r.add("effects.rheo_solid.pairs",
+                "no coefficients for the pair " + pair +
+                    ", which can meet as solids (set it; between two free materials, setting both of their own "
+                    "pairs also works, by mixing)");
+        if (!meets && t.set[static_cast<std::size_t>(a * n + b)])
+          r.add("effects.rheo_solid.pairs", "coefficients for the pair " + pair + ", which never meets as solids");
+      }
+  };
+  s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
+    return std::make_unique<SolidContact>(contact_table(sc, *o));
+  };
+  return s;
 }
 
 }  // namespace rheo

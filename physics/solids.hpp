@@ -75,7 +75,7 @@ class Bonds final : public Effect {
   void post_drift(State& st) override;  // phase-driven creation and deletion, after phase change
   void force(State& st) override;
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
-  void diagnostics(const State& st, Diagnostics& d) const override;
+  void diagnostics(const State& st, std::vector<double>& d) const override;
   // Bonds every pair of solid particles of the same body within the bond radius (at setup).
   void bond_initial_bodies(State& st);
   void initialize(State& st) override { bond_initial_bodies(st); }
@@ -104,7 +104,7 @@ class SolidContact final : public Effect {
   unsigned stages() const override { return kForce; }
   void force(State& st) override;
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
-  void diagnostics(const State& st, Diagnostics& d) const override;
+  void diagnostics(const State& st, std::vector<double>& d) const override;
   double c_spring = 0.1;
 
  private:

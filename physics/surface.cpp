@@ -4,6 +4,7 @@
 #include "physics/effects.hpp"
 #include "solver/dim.hpp"
 #include "solver/loops.hpp"
+#include "physics/registry.hpp"
 
 namespace rheo {
 
@@ -58,7 +59,7 @@ void SurfaceDetection::pre_force(State& st) {
   std::copy(cls.begin(), cls.end(), p.surface.begin());
 }
 
-void SurfaceDetection::diagnostics(const State& st, Diagnostics& d) const {
+void SurfaceDetection::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
   std::size_t surface = 0, splash = 0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
@@ -66,8 +67,38 @@ void SurfaceDetection::diagnostics(const State& st, Diagnostics& d) const {
     surface += p.surface[i] == SurfaceClass::surface;
     splash += p.surface[i] == SurfaceClass::splash;
   }
-  d.emplace_back("surface_particles", static_cast<double>(surface));
-  d.emplace_back("splash_particles", static_cast<double>(splash));
+  d.push_back(static_cast<double>(surface));
+  d.push_back(static_cast<double>(splash));
+}
+
+// ---- declaration -------------------------------------------------------------------------
+EffectSpec surface_spec() {
+  EffectSpec s;
+  s.name = "surface";
+  s.summary = "Free-surface detection: classes each particle as bulk, layer, surface or splash, and computes "
+              "`divr`, a normal and the neighbour count. It adds no force; `shifting` uses its result.";
+  OptionSpec threshold = number_option("divr_threshold", "", "",
+                                       "A particle with divergence of position below this is a surface particle.");
+  threshold.default_doc = "1.5 in 2D, 2.5 in 3D";
+  threshold.default_of = [](const SceneFacts& sc) { return std::string(sc.dim == 2 ? "1.5" : "2.5"); };
+  threshold.above(0).below_dimension();
+  OptionSpec splash = integer_option("splash_coordination", "count", "",
+                                     "A particle with fewer neighbours than this is a splash particle.");
+  splash.default_doc = "4 in 2D, 8 in 3D";
+  splash.default_of = [](const SceneFacts& sc) { return std::string(sc.dim == 2 ? "4" : "8"); };
+  splash.range_doc = "not checked; a negative value means the default";
+  s.options = {threshold, splash};
+  s.stages = kPreForce;
+  s.allocates = {Field::surface, Field::coordination};
+  s.reads_from_neighbours = {Field::density, Field::surface};
+  s.pair_sums = true;
+  s.columns = {{"surface_particles", "", "particles classed as surface"},
+               {"splash_particles", "", "particles classed as splash"}};
+  s.create = [](const SceneFacts&, const OptionValues* o, const std::vector<int>&) {
+    return std::make_unique<SurfaceDetection>(
+        SurfaceSettings{o->number("divr_threshold"), static_cast<int>(o->integer("splash_coordination"))});
+  };
+  return s;
 }
 
 }  // namespace rheo

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/material.hpp"
 #include "solver/effect.hpp"
 
 namespace rheo {
@@ -25,9 +26,22 @@ inline double heat_flow(double Vi, double Vj, double kij, double Ti, double Tj, 
 }
 }  // namespace formula
 
+// The base of the effects that evaluate each material's energy-temperature law.
+class ThermalEffect : public Effect {
+ protected:
+  explicit ThermalEffect(std::vector<ThermalLaw> laws) : laws_(std::move(laws)) {}
+  const ThermalLaw& law(const Particles& p, std::size_t i) const {
+    return laws_[static_cast<std::size_t>(p.material[i])];
+  }
+
+ private:
+  std::vector<ThermalLaw> laws_;  // per material
+};
+
 // T(e) with the latent plateau for every particle, whenever a scene has thermal effects.
-class TemperatureFromEnergy final : public Effect {
+class TemperatureFromEnergy final : public ThermalEffect {
  public:
+  explicit TemperatureFromEnergy(std::vector<ThermalLaw> laws) : ThermalEffect(std::move(laws)) {}
   std::string name() const override { return "temperature"; }
   unsigned stages() const override { return kPreForce; }
   bool needs_neighbors() const override { return false; }
@@ -36,15 +50,16 @@ class TemperatureFromEnergy final : public Effect {
 };
 
 // The conduction sum and its time-step bound.
-class HeatConduction final : public Effect {
+class HeatConduction final : public ThermalEffect {
  public:
-  HeatConduction(bool harmonic, double c_heat) : harmonic_(harmonic), c_heat_(c_heat) {}
+  HeatConduction(std::vector<ThermalLaw> laws, bool harmonic, double c_heat)
+      : ThermalEffect(std::move(laws)), harmonic_(harmonic), c_heat_(c_heat) {}
   std::string name() const override { return "heat_conduction"; }
   unsigned stages() const override { return kForce; }
   void allocate(Particles& p) const override { p.allocate(Field::thermal); }
   void force(State& st) override;
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
-  void diagnostics(const State& st, Diagnostics& d) const override;
+  void diagnostics(const State& st, std::vector<double>& d) const override;
 
  private:
   bool harmonic_;
@@ -53,15 +68,16 @@ class HeatConduction final : public Effect {
 
 // Freezing when e < c_v T_m, melting when e > c_v T_m + band, band = L (or c_v x a small
 // temperature band when L = 0): a particle on the plateau keeps its phase.
-class PhaseChange final : public Effect {
+class PhaseChange final : public ThermalEffect {
  public:
-  explicit PhaseChange(double temperature_band) : band_T_(temperature_band) {}
+  PhaseChange(std::vector<ThermalLaw> laws, double temperature_band)
+      : ThermalEffect(std::move(laws)), band_T_(temperature_band) {}
   std::string name() const override { return "phase_change"; }
   unsigned stages() const override { return kPostDrift; }
   bool needs_neighbors() const override { return false; }
   void allocate(Particles& p) const override { p.allocate(Field::thermal); }
   void post_drift(State& st) override;
-  void diagnostics(const State& st, Diagnostics& d) const override;
+  void diagnostics(const State& st, std::vector<double>& d) const override;
   // The running totals of froze_total and melted_total go into checkpoints.
   void save_state(Diagnostics& d) const override;
   void load_state(const Diagnostics& d) override;

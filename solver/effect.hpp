@@ -28,6 +28,12 @@ struct DtBound {
 
 using Diagnostics = std::vector<std::pair<std::string, double>>;
 
+// A thermo.csv column that an effect fills.
+struct Column {
+  std::string name, unit, doc;
+  bool stored_energy = false;  // summed into total_energy (kinetic plus every stored energy)
+};
+
 class Effect {
  public:
   virtual ~Effect() = default;
@@ -48,14 +54,20 @@ class Effect {
   virtual void pre_force(State&) {}
   virtual void force(State&) {}
   virtual void dt_bounds(const State&, std::vector<DtBound>&) const {}
-  // Column names are fixed for a run; values are appended in the same order each time.
-  virtual void diagnostics(const State&, Diagnostics&) const {}
+  // Its thermo.csv columns, from its declaration (the registry sets them when it creates the
+  // effect); diagnostics() appends one value per column, in this order.
+  const std::vector<Column>& columns() const { return columns_; }
+  void set_columns(std::vector<Column> c) { columns_ = std::move(c); }
+  virtual void diagnostics(const State&, std::vector<double>& /*values*/) const {}
 
   // Restart. What the effect carries from step to step outside the particle fields (counters),
   // as named numbers; `resume` replaces `initialize` when a run continues from a checkpoint.
   virtual void save_state(Diagnostics&) const {}
   virtual void load_state(const Diagnostics&) {}
   virtual void resume(State&) {}
+
+ private:
+  std::vector<Column> columns_;
 };
 
 }  // namespace rheo

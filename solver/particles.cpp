@@ -1,7 +1,6 @@
 #include "solver/particles.hpp"
 
 #include <algorithm>
-#include <string_view>
 #include <type_traits>
 
 namespace rheo {
@@ -24,6 +23,24 @@ bool Particles::has(Field f) const {
     case Field::bonds: return bonds.capacity() > 0;
   }
   return false;
+}
+
+const char* field_name(Field f) {
+  switch (f) {
+    case Field::density: return "density (rho, drho)";
+    case Field::pressure: return "pressure (P)";
+    case Field::velocity_grad: return "velocity_gradient (grad_v)";
+    case Field::density_grad: return "density_gradient (grad_rho)";
+    case Field::viscosity: return "viscosity (eta)";
+    case Field::surface: return "surface (divr, normal, class)";
+    case Field::coordination: return "coordination";
+    case Field::shifting: return "shift";
+    case Field::interface: return "interface (chi)";
+    case Field::rk: return "rk (coefficients, fallback)";
+    case Field::thermal: return "thermal (e, de, T, hold_T)";
+    case Field::bonds: return "bonds";
+  }
+  return "?";
 }
 
 Particles::Particles() {
@@ -187,12 +204,12 @@ void Particles::copy_to_halo(const std::vector<std::size_t>& src, const std::vec
 
 void Particles::refresh_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by) {
   const auto n = static_cast<std::ptrdiff_t>(src.size());
-  for_each_field([&](const char* name, auto& f) {
+  for_each_field([&](const char*, auto& f) {
     if (f.size() != n_local + src.size() || f.empty()) return;
     // The RK coefficients (320 bytes a particle) are read for the particle whose sums they
     // correct, an owned one, never for a neighbour: copies of them in the halo would be stale
     // but unread. (copy_to_halo, at each halo build, still copies them.)
-    if (std::string_view(name) == "rk") return;
+    if (static_cast<const void*>(&f) == static_cast<const void*>(&rk)) return;
 #pragma omp parallel for schedule(static) if (n > 4096)
     for (std::ptrdiff_t g = 0; g < n; ++g) f[n_local + static_cast<std::size_t>(g)] = f[src[static_cast<std::size_t>(g)]];
   });

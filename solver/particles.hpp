@@ -31,6 +31,9 @@ enum class Field {
   bonds,          // bond lists (partner ids and rest lengths)
 };
 
+// The field's name in declarations and help texts.
+const char* field_name(Field f);
+
 // A particle's bonds: partners by id (ids survive reordering), with rest lengths. Bonds are
 // stored on both ends, so each end computes its own force (gather-only loops).
 struct BondList {

@@ -56,14 +56,8 @@ Simulation::Simulation(State state, std::vector<std::unique_ptr<Effect>> effects
       skip_fixed_solid_rows_ = false;
     density_in_kicks_ = density_in_kicks_ || (e->stages() & kDensityRate);
   }
-  max_speed_ = numerics_.max_speed;
-  if (max_speed_ < 0.0) {
-    double c = 0.0;
-    for (const auto& m : st_.materials) c = std::max(c, m.c);
-    bool pressure = false;
-    for (const auto& e : effects_) pressure = pressure || e->name() == "pressure";
-    max_speed_ = pressure ? 10.0 * c : std::numeric_limits<double>::infinity();
-  }
+  // < 0: no speed limit (the scene reader resolves its default from the sound speeds).
+  max_speed_ = numerics_.max_speed < 0.0 ? std::numeric_limits<double>::infinity() : numerics_.max_speed;
   st_.dt = time_.dt;
   initial_particles_ = st_.p.n_local;
 }
@@ -412,6 +406,25 @@ void Simulation::check_health() const {
   }
 }
 
+std::vector<Column> Simulation::thermo_columns() const {
+  std::vector<Column> c = {
+      {"step", "", "steps taken"},
+      {"time", "time", "simulated time"},
+      {"dt", "time", "the step that led here"},
+      {"particles", "", "owned particles"},
+      {"kinetic_energy", "mass length^2/time^2", "sum of m v^2 / 2"},
+      {"momentum_x", "mass length/time", "momentum of the free particles, x"},
+      {"momentum_y", "mass length/time", "momentum of the free particles, y"},
+      {"momentum_z", "mass length/time", "momentum of the free particles, z"},
+      {"mass", "mass", "total mass"}};
+  if (numerics_.remove_lost) c.push_back({"lost_particles", "", "particles removed past an open face"});
+  for (const auto& e : effects_) c.insert(c.end(), e->columns().begin(), e->columns().end());
+  bool stored = false;
+  for (const Column& col : c) stored = stored || col.stored_energy;
+  if (stored) c.push_back({"total_energy", "mass length^2/time^2", "kinetic plus every stored energy"});
+  return c;
+}
+
 Diagnostics Simulation::diagnostics() const {
   const Particles& p = st_.p;
   double ke = 0.0, mass = 0.0;
@@ -421,27 +434,24 @@ Diagnostics Simulation::diagnostics() const {
     mass += p.m[i];
     if (p.motion[i] == Motion::free) mom += p.m[i] * p.v[i];
   }
-  Diagnostics d;
-  d.emplace_back("step", static_cast<double>(st_.step));
-  d.emplace_back("time", st_.time);
-  d.emplace_back("dt", st_.dt);
-  d.emplace_back("particles", static_cast<double>(p.n_local));
-  d.emplace_back("kinetic_energy", ke);
-  d.emplace_back("momentum_x", mom[0]);
-  d.emplace_back("momentum_y", mom[1]);
-  d.emplace_back("momentum_z", mom[2]);
-  d.emplace_back("mass", mass);
-  if (numerics_.remove_lost) d.emplace_back("lost_particles", static_cast<double>(lost_particles()));
-  for (const auto& e : effects_) e->diagnostics(st_, d);
-  // Total energy: kinetic plus every stored energy the enabled effects report.
+  std::vector<double> values = {static_cast<double>(st_.step), st_.time, st_.dt, static_cast<double>(p.n_local),
+                                ke, mom[0], mom[1], mom[2], mass};
+  if (numerics_.remove_lost) values.push_back(static_cast<double>(lost_particles()));
   double total = ke;
-  bool stored = false;
-  for (const auto& [name, value] : d)
-    if (name == "spring_energy" || name == "contact_energy" || name == "thermal_energy") {
-      total += value;
-      stored = true;
-    }
-  if (stored) d.emplace_back("total_energy", total);
+  for (const auto& e : effects_) {
+    const std::size_t before = values.size();
+    e->diagnostics(st_, values);
+    if (values.size() - before != e->columns().size())
+      throw std::logic_error("effect '" + e->name() + "' reported " + std::to_string(values.size() - before) +
+                             " thermo values for " + std::to_string(e->columns().size()) + " declared columns");
+    for (std::size_t k = 0; k < e->columns().size(); ++k)
+      if (e->columns()[k].stored_energy) total += values[before + k];
+  }
+  const std::vector<Column> columns = thermo_columns();
+  if (columns.size() == values.size() + 1) values.push_back(total);  // total_energy
+  Diagnostics d;
+  d.reserve(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) d.emplace_back(columns[k].name, values[k]);
   return d;
 }
 

@@ -27,7 +27,8 @@ struct NumericsSettings {
   int check_every = 1;           // health check interval in steps
   double density_low = 0.5;      // fluid rho/rho0 must stay inside [low, high]
   double density_high = 2.0;
-  double max_speed = -1.0;       // |v| above this is a failure; < 0: 10 x largest sound speed
+  double max_speed = -1.0;       // |v| above this is a failure; < 0: no limit (make_simulation
+                                 // sets 10 x the largest sound speed in a scene with pressure)
   bool remove_lost = false;      // a particle past an open boundary is removed (else a failure)
 };
 
@@ -82,7 +83,11 @@ class Simulation {
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   bool uses_neighbors() const { return needs_neighbors_; }
 
-  // step, time, dt, particles, kinetic_energy, momentum, then each effect's diagnostics.
+  // The thermo.csv columns: the engine's (step, time, dt, particles, kinetic_energy, momentum,
+  // mass, lost_particles where removed), each effect's declared ones, and total_energy when an
+  // effect declares a stored energy. Known before the first step.
+  std::vector<Column> thermo_columns() const;
+  // The current value of every column of thermo_columns(), named.
   Diagnostics diagnostics() const;
   // The time-step bounds at the current state; the smallest is the active one.
   std::vector<DtBound> dt_bounds() const;

@@ -1,12 +1,12 @@
 #pragma once
 // What an effect may see and change during a step: the particles, their neighbours, the
-// kernel, the materials and the clock. Effects get this, never the Simulation itself.
+// kernel and the clock. Effects get this, never the Simulation itself; the material laws an
+// effect evaluates are its own (given when it is created).
 #include <cstdint>
 #include <vector>
 
-#include "physics/kernels.hpp"
-#include "physics/material.hpp"
-#include "physics/rk.hpp"
+#include "solver/kernel_gradient.hpp"
+#include "solver/kernels.hpp"
 #include "solver/neighbors.hpp"
 #include "solver/particles.hpp"
 
@@ -17,18 +17,18 @@ struct State {
   Domain domain;
   Kernel kernel;
   int rk_order = -1;  // -1: plain kernel; 0, 1, 2: reproducing-kernel correction
-  std::vector<Material> materials;
+  // Each material's rest density: the volume m/rho0 where no density is allocated, and the
+  // health check's density ratio.
+  std::vector<double> rest_density;
   NeighborList neighbors;
   Halo halo;  // periodic images; refresh after changing fields that neighbours read
-  // Acceleration that body forces give each material (for the wall pressure reconstruction).
-  std::vector<Vec> body_acceleration;
 
   double time = 0.0;
   double dt = 0.0;
   std::int64_t step = 0;
 
   int dim() const { return p.dim; }
-  double rho0(std::size_t j) const { return materials[static_cast<std::size_t>(p.material[j])].rho0; }
+  double rho0(std::size_t j) const { return rest_density[static_cast<std::size_t>(p.material[j])]; }
   double volume(std::size_t j) const { return p.m[j] / (p.rho.empty() ? rho0(j) : p.rho[j]); }
   // Every particle's volume m/rho (owned and halo), for pair loops that read it per pair.
   void volumes(std::vector<double>& out) const {

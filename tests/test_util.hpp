@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "io/scene.hpp"
-#include "solver/registry.hpp"
+#include "io/setup.hpp"
 
 namespace rheo::test {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "io/scene.hpp"
-#include "solver/registry.hpp"
+#include "io/setup.hpp"
 
 namespace {
 

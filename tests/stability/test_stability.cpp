@@ -56,7 +56,7 @@ Scene stability_scene(const std::string& name, std::vector<std::string> long_set
 // For the linear law P = c^2 (rho - rho0) + Pb, with drho/dt = -rho div v, the stored energy
 // per unit mass is int_rho0^rho P / rho'^2 drho' = c^2 [ln(rho/rho0) + rho0/rho - 1]
 // + Pb (1/rho0 - 1/rho): the part of the work of the pressure that comes back.
-double mechanical_energy(const Simulation& s, const Vec& g) {
+double mechanical_energy(const Simulation& s, const std::vector<Material>& materials, const Vec& g) {
   const State& st = s.state();
   const Particles& p = st.p;
   double pe = 0.0;
@@ -64,7 +64,7 @@ double mechanical_energy(const Simulation& s, const Vec& g) {
     if (p.motion[i] != Motion::free) continue;
     pe -= p.m[i] * g.dot(p.x[i] - st.domain.lo);
     if (p.phase[i] != Phase::fluid || p.rho.empty()) continue;
-    const EquationOfState& eos = st.materials[static_cast<std::size_t>(p.material[i])].eos;
+    const EquationOfState& eos = materials[static_cast<std::size_t>(p.material[i])].eos;
     if (eos.type != EosType::linear) continue;
     const double r = p.rho[i] / eos.rho0;
     pe += p.m[i] * (eos.c * eos.c * (std::log(r) + 1.0 / r - 1.0) +
@@ -86,11 +86,11 @@ double mechanical_energy(const Simulation& s, const Vec& g) {
 class Guard {
  public:
   Guard(const Scene& sc, Vec g, double lo, double hi, double slack)
-      : g_(std::move(g)), lo_(lo), hi_(hi), slack_(slack) {
+      : materials_(sc.materials), g_(std::move(g)), lo_(lo), hi_(hi), slack_(slack) {
     auto sim = make_simulation(sc);
     sim->setup();
     n0_ = sim->state().p.n_local;
-    e0_ = mechanical_energy(*sim, g_);
+    e0_ = mechanical_energy(*sim, materials_, g_);
     e_max_ = e0_;
   }
   void set_band(int material, double lo, double hi) { bands_[material] = {lo, hi}; }
@@ -122,7 +122,7 @@ class Guard {
       }
     }
     if (slack_ >= 0.0) {
-      const double e = mechanical_energy(s, g_);
+      const double e = mechanical_energy(s, materials_, g_);
       const double excess = (e - e0_ - work_) / std::abs(e0_);
       if (excess > worst_excess_) {
         worst_excess_ = excess;
@@ -155,6 +155,7 @@ class Guard {
   }
 
  private:
+  std::vector<Material> materials_;
   Vec g_;
   double lo_, hi_, slack_;
   std::map<int, std::pair<double, double>> bands_;
@@ -168,9 +169,8 @@ class Guard {
 };
 
 Vec gravity_of(const Scene& sc) {
-  for (const auto& b : sc.effects.body_forces)
-    if (b.label == "gravity") return b.acceleration;
-  return Vec::Zero();
+  const OptionValues* g = sc.effect("gravity");
+  return g ? g->at("acceleration").vec : Vec::Zero();
 }
 
 Vec vec2(double x, double y) {
@@ -282,7 +282,7 @@ TEST(Stability, ViolentSloshing) {
   double e_end = 0.0;
   auto sim = test::run(sc, [&](Simulation& s) { guard(s); });
   guard.finish("sloshing");
-  e_end = mechanical_energy(*sim, vec2(0, -2e-3));
+  e_end = mechanical_energy(*sim, sc.materials, vec2(0, -2e-3));
   std::printf("sloshing: mechanical energy start %.6g, end %.6g (%.2f %% dissipated)\n", guard.initial_energy(),
               e_end, 100 * (1 - e_end / guard.initial_energy()));
   EXPECT_LT(e_end, guard.initial_energy());

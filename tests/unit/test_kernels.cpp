@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "physics/kernels.hpp"
+#include "solver/kernels.hpp"
 #include "physics/rk.hpp"
 #include "solver/neighbors.hpp"
 

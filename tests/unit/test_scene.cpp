@@ -55,9 +55,9 @@ TEST(Scene, MinimalSceneReadsWithDefaults) {
   EXPECT_EQ(sc.dim, 2);
   EXPECT_EQ(sc.materials.size(), 1u);
   EXPECT_EQ(sc.bodies.size(), 1u);
-  EXPECT_TRUE(sc.effects.continuity);
-  EXPECT_TRUE(sc.effects.pressure);
-  EXPECT_FALSE(sc.effects.viscosity);
+  EXPECT_TRUE(sc.effect("continuity"));
+  EXPECT_TRUE(sc.effect("pressure"));
+  EXPECT_FALSE(sc.effect("viscosity"));
   // Defaults are written into the resolved scene.
   EXPECT_EQ(sc.resolved["materials"]["water"]["eos"]["type"].as<std::string>(), "linear");
   EXPECT_EQ(sc.resolved["effects"]["pressure"]["cfl"].as<double>(), 0.25);
@@ -71,7 +71,7 @@ TEST(Scene, OverridesApplyAndShowInResolvedScene) {
   EXPECT_EQ(sc.time.steps, 25);
   EXPECT_DOUBLE_EQ(sc.materials[0].viscosity.eta, 0.5);
   EXPECT_DOUBLE_EQ(sc.bodies[0].lattice.jitter, 0.1);
-  EXPECT_TRUE(sc.effects.viscosity);
+  EXPECT_TRUE(sc.effect("viscosity"));
   EXPECT_EQ(sc.resolved["time"]["steps"].as<int>(), 25);
 }
 
@@ -182,8 +182,8 @@ TEST(Scene, ResolvedSceneReadsBackWithTheSameValues) {
   out.SetDoublePrecision(17);
   out << sc.resolved;
   const Scene again = load_scene_text(out.c_str(), "scene.resolved.yaml");
-  EXPECT_EQ(again.effects.fluid.diffusion, sc.effects.fluid.diffusion);
-  EXPECT_LT(sc.effects.fluid.diffusion, 0.0);  // auto: per material
+  EXPECT_TRUE(sc.effect("continuity")->at("diffusion").automatic);  // auto: per material
+  EXPECT_TRUE(again.effect("continuity")->at("diffusion").automatic);
   YAML::Emitter twice;
   twice.SetDoublePrecision(17);
   twice << again.resolved;

@@ -40,8 +40,7 @@ TEST(Thermal, TemperatureFromEnergyHasTheLatentPlateau) {
 // or its fluid neighbours would still take the all-fluid loop. A new list clears them too.
 TEST(Thermal, PhaseChangeForgetsTheNeighbourhoodMarks) {
   State st;
-  st.materials.resize(1);
-  st.materials[0].thermal = wax();
+  st.rest_density.assign(1, 1.0);
   for (int k = 0; k < 5; ++k) st.p.add(Vec(k, 0, 0), Vec::Zero(), 1.0, 0, Phase::fluid, Motion::free);
   st.p.allocate(Field::thermal);
   for (std::size_t i = 0; i < st.p.n_local; ++i) st.p.e[i] = 20.0;  // liquid (plateau 10-14)
@@ -52,7 +51,7 @@ TEST(Thermal, PhaseChangeForgetsTheNeighbourhoodMarks) {
     EXPECT_TRUE(st.same_phase_neighbourhood(i));
   }
   st.p.e[2] = 1.0;  // freezes
-  PhaseChange(0.0).post_drift(st);
+  PhaseChange({wax()}, 0.0).post_drift(st);
   ASSERT_EQ(st.p.phase[2], Phase::solid);
   for (std::size_t i : {1u, 2u, 3u}) {
     EXPECT_FALSE(st.uniform_fluid(i)) << i;
@@ -75,7 +74,7 @@ TEST(Thermal, PhaseChangeForgetsTheNeighbourhoodMarks) {
 // they must stay those of a fresh scan, and must have changed along the way.
 TEST(Thermal, RefilteredMarksEqualAFreshScan) {
   State st;
-  st.materials.resize(2);
+  st.rest_density.assign(2, 1.0);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int k = 0; k < 500; ++k) {
@@ -129,12 +128,11 @@ TEST(Thermal, PairConductivityMeans) {
 
 TEST(Thermal, PlateauParticleNeverFlipsAndTheBandDecides) {
   State st;
-  st.materials.resize(1);
-  st.materials[0].thermal = wax();
+  st.rest_density.assign(1, 1.0);
   st.p.add(Vec::Zero(), Vec::Zero(), 1.0, 0, Phase::fluid, Motion::free);
   st.p.add(Vec::Ones(), Vec::Zero(), 1.0, 0, Phase::solid, Motion::free);
   st.p.allocate(Field::thermal);
-  const PhaseChange phase(0.0);
+  const PhaseChange phase({wax()}, 0.0);
   for (double e = 10.0; e <= 14.0; e += 0.01) {  // the whole plateau, ends included
     st.p.e[0] = st.p.e[1] = e;
     EXPECT_EQ(phase.update(st, 0), 0) << e;

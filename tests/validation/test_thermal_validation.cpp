@@ -75,7 +75,7 @@ void stefan(double St, double lambda, double end_time) {
     const Particles& p = s.state().p;
     for (std::size_t i = 0; i < p.n_local; ++i)
       if (p.motion[i] == Motion::free)
-        liquid += s.state().volume(i) * s.state().materials[0].thermal.liquid_fraction(p.e[i]);
+        liquid += s.state().volume(i) * sc.materials[0].thermal.liquid_fraction(p.e[i]);
     const double front = 0.5 + liquid / 8.0;
     const double exact = 2 * lambda * std::sqrt(s.state().time);
     if (exact < 10.0) return;

@@ -1,4 +1,4 @@
-#include "physics/kernels.hpp"
+#include "solver/kernels.hpp"
 
 #include <cmath>
 #include <stdexcept>
