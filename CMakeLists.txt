@@ -63,7 +63,31 @@ add_library(rheo_core
   io/fileio.cpp
   io/sweep.cpp
   io/run_output.cpp
+  io/help.cpp
 )
+# What this build is, for `rheo --version`, log.txt and scene.resolved.yaml: regenerated at every
+# build by scripts/build_info.cmake (rewritten only when the commit or an option changes).
+if(RHEO_WITH_THERMAL_SOLIDS)
+  set(RHEO_PHYSICS_OPTION "heat and solids")
+else()
+  set(RHEO_PHYSICS_OPTION "fluid only")
+endif()
+if(RHEO_SANITIZE)
+  set(RHEO_SANITIZE_OPTION "AddressSanitizer and UBSan")
+else()
+  set(RHEO_SANITIZE_OPTION "no sanitizers")
+endif()
+set(RHEO_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(rheo_build_info
+  BYPRODUCTS ${RHEO_BUILD_INFO}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${RHEO_BUILD_INFO}
+          -DVERSION=${PROJECT_VERSION} "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DOPTIONS=${RHEO_PHYSICS_OPTION}, OpenMP ${OpenMP_CXX_VERSION}, no MPI, ${RHEO_SANITIZE_OPTION}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/build_info.cmake
+  COMMENT "build info")
+target_sources(rheo_core PRIVATE ${RHEO_BUILD_INFO})
+add_dependencies(rheo_core rheo_build_info)
 target_include_directories(rheo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rheo_core PRIVATE RHEO_WITH_THERMAL_SOLIDS=$<BOOL:${RHEO_WITH_THERMAL_SOLIDS}>)
 target_compile_options(rheo_core PRIVATE ${RHEO_WARNINGS} ${RHEO_MATH})

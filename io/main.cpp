@@ -8,9 +8,13 @@
 #include <filesystem>
 #include <iostream>
 
+#include "io/build_info.hpp"
+#include "io/help.hpp"
+#include "io/reader.hpp"
 #include "io/run_output.hpp"
-#include "io/sweep.hpp"
 #include "io/scene.hpp"
+#include "io/sweep.hpp"
+#include "physics/registry.hpp"
 
 namespace {
 constexpr int kMaxThreads = 4096;
@@ -21,7 +25,9 @@ int main(int argc, char** argv) {
   // file, instead of killing the process with SIGXFSZ.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"rheo: mixed-phase SPH in the RHEO style"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  bool version = false;
+  app.add_flag("--version", version, "print the version, the commit and the build's options");
 
   std::string scene_path;
   std::vector<std::string> sets;
@@ -67,6 +73,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"parallel", "slurm"}));
   sweep->add_flag("--summary", sweep_opt.summary_only, "only (re)write summary.csv");
 
+  std::string topic, topic_name, table;
+  auto* help = app.add_subcommand("help", "describe the effects a scene can list, from their declarations");
+  help->add_option("topic", topic, "effects")->required()->check(CLI::IsMember({"effects"}));
+  help->add_option("name", topic_name, "one effect (default: all, and the passes the solver makes from them)");
+  help->add_option("--table", table, "configs/README.md's Markdown table instead: options or rules")
+      ->check(CLI::IsMember({"options", "rules"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -77,6 +90,27 @@ int main(int argc, char** argv) {
     return rheo::kExitBadInput;
   }
 
+  if (version) {
+    std::cout << rheo::build_info().line() << "\n";
+    return rheo::kExitOk;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << "rheo: error: give a command: run, check, sweep or help\n"
+              << "rheo: note: run 'rheo --help' or 'rheo COMMAND --help' for the options\n";
+    return rheo::kExitBadInput;
+  }
+  if (*help) {
+    if (!table.empty()) {
+      rheo::print_effect_table(std::cout, table);
+      return rheo::kExitOk;
+    }
+    if (rheo::print_effects(std::cout, topic_name)) return rheo::kExitOk;
+    std::cerr << "rheo: error: help effects: no effect '" << topic_name << "'";
+    const std::string near = rheo::did_you_mean(topic_name, rheo::effect_names());
+    if (!near.empty()) std::cerr << " (did you mean '" << near << "'?)";
+    std::cerr << "\n";
+    return rheo::kExitBadInput;
+  }
   if (progress) opt.progress = 1;
   if (no_progress) opt.progress = 0;
   if (*run && scene_path.empty() && restart_dir.empty()) {

@@ -18,6 +18,7 @@
 #include <map>
 #include <sstream>
 
+#include "io/build_info.hpp"
 #include "io/checkpoint.hpp"
 #include "io/fileio.hpp"
 #include "io/hdf5_output.hpp"
@@ -331,8 +332,8 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
   const bool resumed = from != nullptr;
   if (resumed) remove_temporaries(out);
   fs::create_directories(out / "frames");
-  write_atomically(out / "scene.resolved.yaml",
-                   "# " + sc.path + " with every default filled in and every --set applied\n" + yaml_text(sc.resolved) + "\n");
+  write_atomically(out / "scene.resolved.yaml", "# " + sc.path + " with every default filled in and every --set applied\n# " +
+                                                    build_info().line() + "\n" + yaml_text(sc.resolved) + "\n");
   write_atomically(out / "status", "running\n");
   if (resumed) truncate_thermo(out / "thermo.csv", from->run.step);
   Log log(out / "log.txt", opt.quiet, resumed);
@@ -371,6 +372,7 @@ int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulatio
                        governor.max_threads(),
                        governor.max_threads() > 1 && !opt.fixed_threads ? " (fewer while the cores are shared)" : ""));
   log.line(fmt::format("kernel {}, h = {}; effects: {}", kernel_name(sc), sc.support_radius, effect_list(sc)));
+  log.line(build_info().line());
   if (resumed)
     log.line(fmt::format("restart: from {} (step {}, t = {:.9g}, {} frames so far)", from_path, from->run.step,
                          from->run.time, prog.frames));
@@ -596,6 +598,9 @@ void describe_scene(const Scene& sc, std::ostream& out) {
   out << fmt::format("effects    {}\n", effect_list(sc));
   out << "stages     ";
   for (const auto& e : sim->effects()) out << e->name() << " ";
+  out << "\n";
+  out << "thermo     ";
+  for (const Column& c : sim->thermo_columns()) out << c.name << " ";
   out << "\n";
   // A failure in the set-up (before any step) follows from the scene alone, so `check`
   // reports it as bad input; `rheo run` of the same scene exits 3 at step 0.

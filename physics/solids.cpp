@@ -377,8 +377,8 @@ EffectSpec rheo_solid_spec() {
   s.columns = {{"contact_energy", "mass length^2/time^2", "potential energy of the contacts", true}};
   s.rules = {{"`rheo_solid`, and a pair of materials that meets has no coefficients, given or mixed",
               "`effects.rheo_solid.pairs`",
-              "no coefficients for the pair A-B, which can meet as solids (set it, or both of its own pairs for "
-              "mixing)"},
+              "no coefficients for the pair A-B, which can meet as solids (set it; between two free materials, "
+              "setting both of their own pairs also works, by mixing)"},
              {"`rheo_solid`, and a listed pair never meets", "`effects.rheo_solid.pairs`",
               "coefficients for the pair A-B, which never meets as solids"}};
   s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {

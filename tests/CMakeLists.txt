@@ -21,6 +21,7 @@ rheo_test_executable(unit_tests unit 300
   unit/test_output.cpp
   unit/test_thermal.cpp
   unit/test_solids.cpp
+  unit/test_registry.cpp
 )
 
 # Physics against exact solutions and experiments (VALIDATION.md): `ctest -L validation`.
@@ -57,6 +58,16 @@ add_test(NAME cli.numerical_failure_exit_code
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_blowup
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/blowup.cmake)
 set_tests_properties(cli.numerical_failure_exit_code PROPERTIES LABELS unit)
+
+# The code's structure: the folders include each other in one direction only and the engine
+# names no effect (tests/code/layers.py); configs/README.md's effect tables are those the
+# declarations print (tests/code/effect_docs.py; `--write` regenerates them).
+add_test(NAME code.layers COMMAND ${RHEO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/code/layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(code.layers PROPERTIES LABELS unit)
+add_test(NAME code.effect_docs
+         COMMAND ${RHEO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/code/effect_docs.py $<TARGET_FILE:rheo>
+                 ${PROJECT_SOURCE_DIR}/configs/README.md)
+set_tests_properties(code.effect_docs PROPERTIES LABELS unit)
 
 # ParaView (pvbatch, unpacked privately by scripts/paraview.sh) renders a run's frames.
 add_test(NAME paraview.render_dam_break

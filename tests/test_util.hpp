@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the tests: run a scene in-process, find configs.
+#include <gtest/gtest.h>
 #include <omp.h>
 
 #include <string>
@@ -9,6 +10,20 @@
 #include "io/setup.hpp"
 
 namespace rheo::test {
+
+// A thermo column by name (a test fails when the simulation has no such column).
+inline double column(const Diagnostics& d, const std::string& name) {
+  for (const auto& [n, v] : d)
+    if (n == name) return v;
+  ADD_FAILURE() << "no thermo column " << name;
+  return 0.0;
+}
+
+inline bool has_column(const Diagnostics& d, const std::string& name) {
+  for (const auto& kv : d)
+    if (kv.first == name) return true;
+  return false;
+}
 
 inline std::string config(const std::string& name) {
   return std::string(RHEO_SOURCE_DIR) + "/configs/" + name;

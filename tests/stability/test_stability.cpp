@@ -28,19 +28,6 @@ bool long_form() {
   return v != nullptr && std::string(v) != "0" && std::string(v) != "";
 }
 
-double column(const Diagnostics& d, const std::string& name) {
-  for (const auto& [n, v] : d)
-    if (n == name) return v;
-  ADD_FAILURE() << "no column " << name;
-  return 0.0;
-}
-
-bool has_column(const Diagnostics& d, const std::string& name) {
-  for (const auto& kv : d)
-    if (kv.first == name) return true;
-  return false;
-}
-
 // The scene of a case: short form as written; long form with ten times the steps and the
 // case's long settings.
 Scene stability_scene(const std::string& name, std::vector<std::string> long_settings = {}) {
@@ -71,9 +58,9 @@ double mechanical_energy(const Simulation& s, const std::vector<Material>& mater
                     eos.background * (1.0 / eos.rho0 - 1.0 / p.rho[i]));
   }
   const Diagnostics d = s.diagnostics();
-  double e = column(d, "kinetic_energy") + pe;
-  if (has_column(d, "spring_energy")) e += column(d, "spring_energy");
-  if (has_column(d, "contact_energy")) e += column(d, "contact_energy");
+  double e = test::column(d, "kinetic_energy") + pe;
+  if (test::has_column(d, "spring_energy")) e += test::column(d, "spring_energy");
+  if (test::has_column(d, "contact_energy")) e += test::column(d, "contact_energy");
   return e;
 }
 
@@ -212,7 +199,7 @@ TEST(Stability, StillTank) {
   double ke_max = 0.0;
   auto sim = test::run(sc, [&](Simulation& s) {
     guard(s);
-    ke_max = std::max(ke_max, column(s.diagnostics(), "kinetic_energy"));
+    ke_max = std::max(ke_max, test::column(s.diagnostics(), "kinetic_energy"));
   });
   guard.finish("still tank");
   const Particles& p = sim->state().p;
@@ -226,7 +213,7 @@ TEST(Stability, StillTank) {
   std::sort(ys.begin(), ys.end());
   const double spread = ys.back() - ys[ys.size() - 10];
   const auto [P_bottom, P_exact] = bottom_pressure(p, g, width, 1.0);
-  const double ke_end = column(sim->diagnostics(), "kinetic_energy");
+  const double ke_end = test::column(sim->diagnostics(), "kinetic_energy");
   std::printf("still tank: t = %g (%g acoustic periods); surface spread %.4f dx, top %.4f; KE end %.3g, "
               "end/peak %.3g, end/PE %.3g; bottom pressure %.6g vs weight %.6g: %.3f %%\n",
               sim->state().time, sim->state().time / 10.0, spread / dx, ys.back(), ke_end, ke_end / ke_max,
@@ -303,17 +290,17 @@ TEST(Stability, FluidOntoStiffSolid) {
     const Particles& p = s.state().p;
     for (std::size_t i = 0; i < p.n_local; ++i)
       if (p.id[i] >= block_lo && p.id[i] < block_hi) y_min = std::min(y_min, p.x[i][1]);
-    if (bonds0 < 0) bonds0 = column(s.diagnostics(), "bonds");
+    if (bonds0 < 0) bonds0 = test::column(s.diagnostics(), "bonds");
   });
   guard.finish("fluid onto stiff solid");
   const auto d = sim->diagnostics();
   std::printf("fluid onto stiff solid: block lowest y %.4f (floor row at -0.5, contact cutoff 1); bonds %g -> %g, "
               "broken %g; final dt %.4g (%s)\n",
-              y_min, bonds0, column(d, "bonds"), column(d, "bonds_broken"), sim->state().dt,
+              y_min, bonds0, test::column(d, "bonds"), test::column(d, "bonds_broken"), sim->state().dt,
               sim->active_bound().c_str());
   EXPECT_GT(y_min, -0.5 + 0.5 * 1.0);
-  EXPECT_EQ(column(d, "bonds_broken"), 0.0);
-  EXPECT_EQ(column(d, "bonds"), bonds0);
+  EXPECT_EQ(test::column(d, "bonds_broken"), 0.0);
+  EXPECT_EQ(test::column(d, "bonds"), bonds0);
 }
 
 // ---- stiff rheo/solid collision at the spring time-step limit --------------------------------
@@ -333,10 +320,10 @@ TEST(Stability, StiffCollisionAtSpringLimit) {
   auto run = test::run(sc, [&](Simulation& s) {
     guard(s);
     const auto d = s.diagnostics();
-    const double e = column(d, "total_energy");
-    if (e0 < 0) e0 = column(d, "total_energy");
+    const double e = test::column(d, "total_energy");
+    if (e0 < 0) e0 = test::column(d, "total_energy");
     worst = std::max(worst, std::abs(e / e0 - 1.0));
-    ke_min = std::min(ke_min, column(d, "kinetic_energy"));
+    ke_min = std::min(ke_min, test::column(d, "kinetic_energy"));
     const Particles& p = s.state().p;
     for (std::size_t i = 0; i < p.n_local; ++i) {
       if (p.id[i] >= n_left) continue;
@@ -352,13 +339,13 @@ TEST(Stability, StiffCollisionAtSpringLimit) {
   std::printf("stiff collision: dt %.4g; total energy within %.3g relative (bound 0.02); KE min %.4g of %.4g; "
               "closest pair across the blocks %.4f (bound 0.5 r_c); centre velocities after %.4f, %.4f; "
               "bonds broken %g\n",
-              run->state().dt, worst, ke_min, e0, r_min, vl, vr, column(d, "bonds_broken"));
+              run->state().dt, worst, ke_min, e0, r_min, vl, vr, test::column(d, "bonds_broken"));
   EXPECT_LT(worst, 0.02);
   EXPECT_GT(r_min, 0.5);
   EXPECT_LT(ke_min, 0.9 * e0);  // they really collided
   EXPECT_LT(vl, 0.0);
   EXPECT_GT(vr, 0.0);
-  EXPECT_EQ(column(d, "bonds_broken"), 0.0);
+  EXPECT_EQ(test::column(d, "bonds_broken"), 0.0);
 }
 
 // ---- rapid melting with a large latent heat -------------------------------------------------
@@ -370,8 +357,8 @@ TEST(Stability, RapidMeltingLargeLatentHeat) {
   {
     auto s0 = make_simulation(sc);
     s0->setup();
-    e0 = column(s0->diagnostics(), "thermal_energy");
-    liquid0 = liquid_prev = column(s0->diagnostics(), "liquid_mass");
+    e0 = test::column(s0->diagnostics(), "thermal_energy");
+    liquid0 = liquid_prev = test::column(s0->diagnostics(), "liquid_mass");
     const Particles& p = s0->state().p;
     for (std::size_t i = 0; i < p.n_local; ++i)
       if (p.phase[i] == Phase::solid) ice_mass += p.m[i];
@@ -379,19 +366,19 @@ TEST(Stability, RapidMeltingLargeLatentHeat) {
   auto sim = test::run(sc, [&](Simulation& s) {
     guard(s);
     const auto d = s.diagnostics();
-    const double e = column(d, "thermal_energy"), liquid = column(d, "liquid_mass");
+    const double e = test::column(d, "thermal_energy"), liquid = test::column(d, "liquid_mass");
     worst = std::max(worst, std::abs(e / e0 - 1.0));
     drop = std::max(drop, liquid_prev - liquid);
     liquid_prev = liquid;
-    ke_ratio = std::max(ke_ratio, column(d, "kinetic_energy") / e);
+    ke_ratio = std::max(ke_ratio, test::column(d, "kinetic_energy") / e);
   });
   guard.finish("rapid melting");
   const auto d = sim->diagnostics();
-  const double melted = (column(d, "liquid_mass") - liquid0) / ice_mass;
+  const double melted = (test::column(d, "liquid_mass") - liquid0) / ice_mass;
   std::printf("rapid melting: sum m e conserved to %.3g relative; largest fall of the liquid mass %.3g; "
               "ice melted %.1f %% (liquid mass %.6g -> %.6g, ice %.0f); solid fraction %.4f; max KE / thermal %.3g\n",
-              worst, drop, 100 * melted, liquid0, column(d, "liquid_mass"), ice_mass,
-              column(d, "solid_fraction"), ke_ratio);
+              worst, drop, 100 * melted, liquid0, test::column(d, "liquid_mass"), ice_mass,
+              test::column(d, "solid_fraction"), ke_ratio);
   EXPECT_LT(worst, 1e-10);
   EXPECT_LE(drop, 1e-12 * ice_mass);
   EXPECT_GT(melted, 0.5);
@@ -444,7 +431,7 @@ TEST(Stability, FreezingFrontInFlowingFluid) {
       front_end += sim->state().p.m[i] / width;
   std::printf("freezing flow: front %.3f -> %.3f rows (largest recession %.3f); froze %g, melted %g, bonds %g; "
               "fastest fluid u %.4f; work of the driving %.4g\n",
-              front0, front_end, recede, column(d, "froze_total"), column(d, "melted_total"), column(d, "bonds"),
+              front0, front_end, recede, test::column(d, "froze_total"), test::column(d, "melted_total"), test::column(d, "bonds"),
               u_max, guard.work());
   EXPECT_GT(front_end, front0 + 1.0);
   EXPECT_LT(recede, 1.0);
@@ -638,7 +625,7 @@ TEST(Stability, BodyBelowZMinFallsBack) {
     ++free_steps;
     for (std::size_t i = 0; i < p.n_local; ++i)
       if (p.id[i] >= first && !p.rk_fallback[i] && unmarked_step < 0) unmarked_step = st.step;
-    fallbacks_min = std::min(fallbacks_min, column(s.diagnostics(), "rk_fallbacks"));
+    fallbacks_min = std::min(fallbacks_min, test::column(s.diagnostics(), "rk_fallbacks"));
     const double t = st.time;
     const Vec ce = c0 + t * u0 + 0.5 * t * t * g;
     err_c = std::max(err_c, (c - ce).norm() / (ce - c0).norm());
@@ -670,12 +657,12 @@ TEST(Stability, RK2FreeSurfaceLosesNoParticle) {
       if (surf && !p.rk_fallback[i] && unmarked_step < 0) unmarked_step = s.state().step;
     }
     surface_max = std::max(surface_max, static_cast<double>(surface));
-    if (column(s.diagnostics(), "rk_fallbacks") < static_cast<double>(surface) && undercount_step < 0)
+    if (test::column(s.diagnostics(), "rk_fallbacks") < static_cast<double>(surface) && undercount_step < 0)
       undercount_step = s.state().step;
   });
   guard.finish("rk2 free surface");
   std::printf("rk2 free surface: up to %g surface particles, all on the plain kernel; rk_fallbacks at the end %g\n",
-              surface_max, column(sim->diagnostics(), "rk_fallbacks"));
+              surface_max, test::column(sim->diagnostics(), "rk_fallbacks"));
   EXPECT_LT(unmarked_step, 0) << "a surface particle used the RK2 correction at step " << unmarked_step;
   EXPECT_LT(undercount_step, 0) << "rk_fallbacks below the surface count at step " << undercount_step;
 }

@@ -107,12 +107,12 @@ TEST(Engine, PlainKernelConservesMomentumInAPeriodicBox) {
   double mass0 = 0.0;
   for (std::size_t i = 0; i < sim->state().p.n_local; ++i) mass0 += sim->state().p.m[i];
   double worst = 0.0, ke_change = 0.0;
-  const double ke0 = sim->diagnostics()[4].second;
+  const double ke0 = test::column(sim->diagnostics(), "kinetic_energy");
   while (!sim->finished()) {
     sim->step();
     worst = std::max(worst, (momentum(sim->state().p).first - m0).norm() / scale);
   }
-  ke_change = std::abs(sim->diagnostics()[4].second - ke0) / ke0;
+  ke_change = std::abs(test::column(sim->diagnostics(), "kinetic_energy") - ke0) / ke0;
   EXPECT_LT(worst, 1e-12);
   EXPECT_GT(ke_change, 1e-3);  // the flow really evolved (viscosity acted)
   double mass = 0.0;

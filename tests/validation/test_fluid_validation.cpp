@@ -28,7 +28,7 @@ double l2_relative(const std::vector<double>& u, const std::vector<double>& exac
 TEST(Validation, HydrostaticTank) {
   const Scene sc = load_scene(test::config("hydrostatic.yaml"));
   double ke_max = 0.0;
-  auto sim = test::run(sc, [&](Simulation& s) { ke_max = std::max(ke_max, s.diagnostics()[4].second); });
+  auto sim = test::run(sc, [&](Simulation& s) { ke_max = std::max(ke_max, test::column(s.diagnostics(), "kinetic_energy")); });
   const Particles& p = sim->state().p;
   const double g = 1e-3, width = 20.0, dx = 1.0;
   double weight = 0.0, P_bottom = 0.0, top_max = -1e9, top_min = 1e9;
@@ -52,7 +52,7 @@ TEST(Validation, HydrostaticTank) {
     top_max = std::max(top_max, ys[k]);
     top_min = std::min(top_min, ys[k]);
   }
-  const double ke_end = sim->diagnostics()[4].second;
+  const double ke_end = test::column(sim->diagnostics(), "kinetic_energy");
   std::printf("hydrostatic: P_bottom %.6g, weight/width %.6g, error %.3f %%; rho0 g H error %.3f %%; "
               "surface spread %.3f dx, mean top row %.3f; KE end/max %.3g\n",
               P_bottom, P_exact, 100 * (P_bottom / P_exact - 1), 100 * (P_bottom / (g * 19.5) - 1),
@@ -132,7 +132,7 @@ TEST(Validation, TaylorGreenDecayRate) {
   double ke0 = -1.0;
   auto sim = test::run(sc, [&](Simulation& s) {
     if (s.state().step % 10) return;
-    const double ke = s.diagnostics()[4].second;
+    const double ke = test::column(s.diagnostics(), "kinetic_energy");
     if (ke0 < 0) ke0 = ke;
     if (ke > ke0 * std::exp(-3.0)) {
       t.push_back(s.state().time);

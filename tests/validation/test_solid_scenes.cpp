@@ -8,26 +8,19 @@
 namespace rheo {
 namespace {
 
-double column(const Diagnostics& d, const std::string& name) {
-  for (const auto& [n, v] : d)
-    if (n == name) return v;
-  ADD_FAILURE() << "no column " << name;
-  return 0.0;
-}
-
 // configs/balloon.yaml: a bonded skin full of fluid in free flight keeps its kinetic energy
 // until it reaches the floor (first contact after about step 1900).
 TEST(SolidScenes, BalloonKineticEnergyConstantInFreeFlight) {
   const Scene sc = load_scene(test::config("balloon.yaml"), {"time.steps=1500"});
   double ke0 = -1.0, worst = 0.0;
   auto sim = test::run(sc, [&](Simulation& s) {
-    const double ke = column(s.diagnostics(), "kinetic_energy");
+    const double ke = test::column(s.diagnostics(), "kinetic_energy");
     if (ke0 < 0) ke0 = ke;
     worst = std::max(worst, std::abs(ke / ke0 - 1.0));
   });
   std::printf("balloon: free-flight kinetic energy constant to %.3g relative over 1500 steps\n", worst);
   EXPECT_LT(worst, 1e-10);
-  EXPECT_EQ(column(sim->diagnostics(), "bonds_broken"), 0.0);
+  EXPECT_EQ(test::column(sim->diagnostics(), "bonds_broken"), 0.0);
 }
 
 TEST(SolidScenes, BalloonPopsWithBrittleSkin) {
@@ -36,10 +29,10 @@ TEST(SolidScenes, BalloonPopsWithBrittleSkin) {
                                    {"time.steps=4500", "materials.skin.bond.critical_strain=0.05"});
   auto t = test::run(tough);
   auto b = test::run(brittle);
-  const double broken_tough = column(t->diagnostics(), "bonds_broken");
-  const double broken_brittle = column(b->diagnostics(), "bonds_broken");
+  const double broken_tough = test::column(t->diagnostics(), "bonds_broken");
+  const double broken_brittle = test::column(b->diagnostics(), "bonds_broken");
   std::printf("balloon: bonds broken by step 4500: %g with eps_c = 1, %g with eps_c = 0.05 (of %g)\n",
-              broken_tough, broken_brittle, column(b->diagnostics(), "bonds") + broken_brittle);
+              broken_tough, broken_brittle, test::column(b->diagnostics(), "bonds") + broken_brittle);
   EXPECT_EQ(broken_tough, 0.0);
   EXPECT_GT(broken_brittle, 10.0);
 }
@@ -52,9 +45,9 @@ TEST(SolidScenes, IceCubesMeltCompletely) {
   auto sim = test::run(sc, [&](Simulation& s) {
     if (s.state().step % 100) return;
     const auto d = s.diagnostics();
-    const double solid = column(d, "solid_fraction");
+    const double solid = test::column(d, "solid_fraction");
     if (solid0 < 0) solid0 = solid;
-    if (contact_step < 0 && column(d, "melted_total") > 0) {
+    if (contact_step < 0 && test::column(d, "melted_total") > 0) {
       contact_step = s.state().step;
       solid_at_contact = solid;
     }
@@ -62,12 +55,12 @@ TEST(SolidScenes, IceCubesMeltCompletely) {
   const auto d = sim->diagnostics();
   std::printf("ice cubes: solid fraction %.4f at start, first melt at step %lld, %.4f at the end; "
               "%g particles melted, %g froze, %g bonds left\n",
-              solid0, static_cast<long long>(contact_step), column(d, "solid_fraction"),
-              column(d, "melted_total"), column(d, "froze_total"), column(d, "bonds"));
+              solid0, static_cast<long long>(contact_step), test::column(d, "solid_fraction"),
+              test::column(d, "melted_total"), test::column(d, "froze_total"), test::column(d, "bonds"));
   EXPECT_GT(contact_step, 0);
-  EXPECT_LT(column(d, "solid_fraction"), 0.5 * solid_at_contact);
-  EXPECT_EQ(column(d, "solid_fraction"), 0.0);
-  EXPECT_EQ(column(d, "bonds"), 0.0);
+  EXPECT_LT(test::column(d, "solid_fraction"), 0.5 * solid_at_contact);
+  EXPECT_EQ(test::column(d, "solid_fraction"), 0.0);
+  EXPECT_EQ(test::column(d, "bonds"), 0.0);
 }
 
 }  // namespace
