@@ -16,6 +16,7 @@
 #include "io/expression.hpp"
 #include "io/generate.hpp"
 #include "io/reader.hpp"
+#include "io/vtk_output.hpp"
 #include "physics/registry.hpp"
 
 namespace rheo {
@@ -27,14 +28,6 @@ SceneError::SceneError(const std::vector<std::string>& m)
         return s;
       }()),
       messages(m) {}
-
-const std::vector<std::string>& known_output_fields() {
-  static const std::vector<std::string> f = {
-      "velocity", "density", "pressure", "phase", "material", "id", "acceleration",
-      "viscosity", "surface", "divr", "normal", "coordination", "shift", "chi", "rk_fallback",
-      "density_rate", "temperature", "energy", "liquid_fraction", "bond_count"};
-  return f;
-}
 
 bool ShapeSpec::contains(const Vec& x, int dim) const {
   bool in = false;

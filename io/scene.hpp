@@ -110,7 +110,4 @@ Scene load_scene_text(const std::string& text, const std::string& name,
 // What the effects may know of a scene (physics/registry.hpp).
 SceneFacts scene_facts(const Scene& scene);
 
-// The names of every output field a scene may list.
-const std::vector<std::string>& known_output_fields();
-
 }  // namespace rheo

@@ -54,52 +54,86 @@ void write_grid(const std::string& path, vtkUnstructuredGrid* grid, double time)
 
 }  // namespace
 
+namespace {
+// Every field a frame can hold, in the order frames write them: the one list that
+// `output.fields` is checked against (known_output_fields) and that frames are made from.
+struct FrameField {
+  const char* name;
+  int components;
+  bool integer;
+  bool (*present)(const Particles&, const std::vector<Material>*);
+  // Component c of particle i.
+  double (*value)(const Particles&, const std::vector<Material>*, std::size_t i, int c);
+};
+
+using Mats = const std::vector<Material>*;
+const FrameField kFrameFields[] = {
+    {"velocity", 3, false, [](const Particles&, Mats) { return true; },
+     [](const Particles& p, Mats, std::size_t i, int c) { return p.v[i][c]; }},
+    {"acceleration", 3, false, [](const Particles&, Mats) { return true; },
+     [](const Particles& p, Mats, std::size_t i, int c) { return p.a[i][c]; }},
+    {"density", 1, false, [](const Particles& p, Mats) { return !p.rho.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.rho[i]; }},
+    {"density_rate", 1, false, [](const Particles& p, Mats) { return !p.drho.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.drho[i]; }},
+    {"pressure", 1, false, [](const Particles& p, Mats) { return !p.P.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.P[i]; }},
+    {"phase", 1, true, [](const Particles&, Mats) { return true; },
+     [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(static_cast<int>(p.phase[i])); }},
+    {"material", 1, true, [](const Particles&, Mats) { return true; },
+     [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(p.material[i]); }},
+    {"id", 1, true, [](const Particles&, Mats) { return true; },
+     [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(p.id[i]); }},
+    {"viscosity", 1, false, [](const Particles& p, Mats) { return !p.eta.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.eta[i]; }},
+    {"surface", 1, true, [](const Particles& p, Mats) { return !p.surface.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(static_cast<int>(p.surface[i])); }},
+    {"divr", 1, false, [](const Particles& p, Mats) { return !p.divr.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.divr[i]; }},
+    {"normal", 3, false, [](const Particles& p, Mats) { return !p.normal.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int c) { return p.normal[i][c]; }},
+    {"coordination", 1, true, [](const Particles& p, Mats) { return !p.coordination.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(p.coordination[i]); }},
+    {"shift", 3, false, [](const Particles& p, Mats) { return !p.shift.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int c) { return p.shift[i][c]; }},
+    {"chi", 1, false, [](const Particles& p, Mats) { return !p.chi.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.chi[i]; }},
+    {"rk_fallback", 1, true, [](const Particles& p, Mats) { return !p.rk_fallback.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(static_cast<int>(p.rk_fallback[i])); }},
+    {"temperature", 1, false, [](const Particles& p, Mats) { return !p.T.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.T[i]; }},
+    {"energy", 1, false, [](const Particles& p, Mats) { return !p.e.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.e[i]; }},
+    {"liquid_fraction", 1, false, [](const Particles& p, Mats m) { return !p.e.empty() && m != nullptr; },
+     [](const Particles& p, Mats m, std::size_t i, int) {
+       return (*m)[static_cast<std::size_t>(p.material[i])].thermal.liquid_fraction(p.e[i]);
+     }},
+    {"bond_count", 1, true, [](const Particles& p, Mats) { return !p.bonds.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(p.bonds[i].count); }},
+};
+}  // namespace
+
+const std::vector<std::string>& known_output_fields() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const FrameField& f : kFrameFields) n.emplace_back(f.name);
+    return n;
+  }();
+  return names;
+}
+
 std::vector<FrameArray> frame_arrays(const Particles& p, const std::vector<std::string>& fields,
                                      const std::vector<Material>* materials) {
   const std::size_t n = p.n_local;
   std::vector<FrameArray> out;
-  auto scalar = [&](const char* name, bool integer, auto get) {
-    if (!wants(fields, name)) return;
-    FrameArray a{name, 1, integer, std::vector<double>(n)};
-    for (std::size_t i = 0; i < n; ++i) a.values[i] = static_cast<double>(get(i));
-    out.push_back(std::move(a));
-  };
-  auto vector = [&](const char* name, const std::vector<Vec>& v) {
-    if (!wants(fields, name) || v.empty()) return;
-    FrameArray a{name, 3, false, std::vector<double>(3 * n)};
+  for (const FrameField& f : kFrameFields) {
+    if (!wants(fields, f.name) || !f.present(p, materials)) continue;
+    FrameArray a{f.name, f.components, f.integer, std::vector<double>(n * static_cast<std::size_t>(f.components))};
     for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) a.values[3 * i + static_cast<std::size_t>(c)] = v[i][c];
+      for (int c = 0; c < f.components; ++c)
+        a.values[i * static_cast<std::size_t>(f.components) + static_cast<std::size_t>(c)] = f.value(p, materials, i, c);
     out.push_back(std::move(a));
-  };
-  auto field = [&](const char* name, const auto& v) {
-    if (!v.empty()) scalar(name, false, [&](std::size_t i) { return v[i]; });
-  };
-  auto ints = [&](const char* name, const auto& v) {
-    if (!v.empty()) scalar(name, true, [&](std::size_t i) { return static_cast<int>(v[i]); });
-  };
-  vector("velocity", p.v);
-  vector("acceleration", p.a);
-  field("density", p.rho);
-  field("density_rate", p.drho);
-  field("pressure", p.P);
-  ints("phase", p.phase);
-  ints("material", p.material);
-  scalar("id", true, [&](std::size_t i) { return p.id[i]; });
-  field("viscosity", p.eta);
-  ints("surface", p.surface);
-  field("divr", p.divr);
-  vector("normal", p.normal);
-  ints("coordination", p.coordination);
-  vector("shift", p.shift);
-  field("chi", p.chi);
-  ints("rk_fallback", p.rk_fallback);
-  field("temperature", p.T);
-  field("energy", p.e);
-  if (!p.e.empty() && materials)
-    scalar("liquid_fraction", false, [&](std::size_t i) {
-      return (*materials)[static_cast<std::size_t>(p.material[i])].thermal.liquid_fraction(p.e[i]);
-    });
-  if (!p.bonds.empty()) scalar("bond_count", true, [&](std::size_t i) { return p.bonds[i].count; });
+  }
   return out;
 }
 

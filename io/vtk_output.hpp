@@ -18,6 +18,9 @@ struct FrameArray {
   std::vector<double> values;
 };
 
+// The names of every field a frame can hold (what `output.fields` may list).
+const std::vector<std::string>& known_output_fields();
+
 // The arrays a frame holds for the named fields; fields the run does not have are skipped.
 std::vector<FrameArray> frame_arrays(const Particles& p, const std::vector<std::string>& fields,
                                      const std::vector<Material>* materials);

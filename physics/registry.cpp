@@ -14,62 +14,17 @@
 
 namespace rheo {
 
-// Each effect's declaration, defined in the effect's own file.
-EffectSpec summation_spec();
-EffectSpec rk_spec();
-EffectSpec pressure_spec();
-EffectSpec walls_spec();
-EffectSpec gradients_spec();
-EffectSpec surface_spec();
-EffectSpec viscosity_spec();
-EffectSpec artificial_viscosity_spec();
-EffectSpec fluid_forces_spec();
-EffectSpec gravity_spec();
-EffectSpec body_force_spec();
-EffectSpec shifting_spec();
-EffectSpec continuity_spec();
-#if RHEO_WITH_THERMAL_SOLIDS
-EffectSpec temperature_spec();
-EffectSpec heat_conduction_spec();
-EffectSpec heating_spec();
-EffectSpec phase_change_spec();
-EffectSpec bonds_spec();
-EffectSpec rheo_solid_spec();
-#endif
+// Each effect's declaration, `EffectSpec NAME_spec()`, is defined in the effect's own file;
+// physics/effect_list.inc lists them, one line each, in the order of the step.
+#define RHEO_EFFECT(name) EffectSpec name##_spec();
+#include "physics/effect_list.inc"
+#undef RHEO_EFFECT
 
-// The registry: one line per effect, in the order of the step (MODEL.md section 10). Pre-force
-// order matters: density, then RK moments (they need volumes), then P, then the wall state
-// (needs fluid P), gradients, T from e, surface, viscosity (needs grad v). Force effects run
-// after every pre-force one; effects of one stage run in this order. Continuity joins the drift
-// after shifting, whose gradient pass it reads; phase change after shifting (MODEL.md step 4);
-// bonds after phase change, to react to what froze or melted in the step.
 const std::vector<EffectSpec>& effect_specs() {
   static const std::vector<EffectSpec> specs = {
-      summation_spec(),
-      rk_spec(),
-      pressure_spec(),
-      walls_spec(),
-      gradients_spec(),
-#if RHEO_WITH_THERMAL_SOLIDS
-      temperature_spec(),
-#endif
-      surface_spec(),
-      viscosity_spec(),
-      artificial_viscosity_spec(),
-      fluid_forces_spec(),
-      gravity_spec(),
-      body_force_spec(),
-#if RHEO_WITH_THERMAL_SOLIDS
-      heat_conduction_spec(),
-      heating_spec(),
-#endif
-      shifting_spec(),
-      continuity_spec(),
-#if RHEO_WITH_THERMAL_SOLIDS
-      phase_change_spec(),
-      bonds_spec(),
-      rheo_solid_spec(),
-#endif
+#define RHEO_EFFECT(name) name##_spec(),
+#include "physics/effect_list.inc"
+#undef RHEO_EFFECT
   };
   return specs;
 }
