@@ -1064,6 +1064,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
               "expected density_low < 1 < density_high");
     sc.numerics.max_speed = r.number("max_speed", -1.0);
     sc.numerics.remove_lost = r.choice("lost", {"error", "remove"}, "error") == "remove";
+    sc.numerics.bulk_fast_path = r.boolean("bulk_fast_path", true);
     bool open_face = false;
     for (int a = 0; a < dim; ++a) open_face = open_face || !sc.domain.periodic(a);
     r.require(!sc.numerics.remove_lost || open_face, "lost",

@@ -57,10 +57,12 @@ class ContinuityRate {
     diffusion_ += d;
   }
   // The same for a neighbour known to be fluid of i's material (State::uniform_fluid), from
-  // its values: x_ij . grad W / r^2 as xg_r2, rho_j, grad rho_j, and the material's rest
-  // density rho0 (both particles'). The arithmetic of add(), so the same bits.
-  RHEO_INLINE void add_same_material(const V& xij, double xg_r2, const V& g, double Vj, const V& v_i, const V& v_j,
-                                     double rho_i, double rho_j, const V& grho_j, double rho0) {
+  // its values: x_ij . grad W / r^2 as xg_r2, the plain kernel's dW/dr / r as f_plain (the
+  // fluctuation form's, whatever the kernel correction), rho_j, grad rho_j, and the material's
+  // rest density rho0 (both particles'). The arithmetic of add(), so the same bits.
+  RHEO_INLINE void add_same_material(const V& xij, double xg_r2, double f_plain, const V& g, double Vj,
+                                     const V& v_i, const V& v_j, double rho_i, double rho_j, const V& grho_j,
+                                     double rho0) {
     div_v_ += Vj * (v_j - v_i).dot(g);
     if (xi_ <= 0.0) return;
     double d;
@@ -69,7 +71,7 @@ class ContinuityRate {
       d = -2.0 * xi_ * psi * xg_r2 * Vj;
     } else {
       const double fluct = (rho_j - rho0) - (rho_i - rho0);
-      d = -2.0 * xi_ * Vj * fluct * xg_r2;
+      d = -2.0 * xi_ * Vj * fluct * f_plain;
     }
     diffusion_ += d;
   }
@@ -426,19 +428,16 @@ void Continuity::advance(State& st) {
         p.drho[i] = rate.rate(p.rho[i]);
         return;
       }
+      // Without stored factors (a list built without them, or a corrected kernel).
       for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
         const std::uint32_t j = Jq[q];
         const V xij = xi - head<D>(X[j]);
         const double r2 = xij.squaredNorm();
         const V grho_j = Grho ? V(head<D>(Grho[j])) : V::Zero();
-        if (stored) {
-          const double f = Fac[q];
-          rate.add_same_material(xij, f, f * xij, Vol[j], v_i, head<D>(Vel[j]), rho_i, Rho[j], grho_j, rho0);
-        } else {
-          const V g = grad.template at_slot<D>(i, q, xij, r2);
-          const double xg_r2 = grad.plain(i) ? grad.factor(q, r2) : xij.dot(g) / r2;
-          rate.add_same_material(xij, xg_r2, g, Vol[j], v_i, head<D>(Vel[j]), rho_i, Rho[j], grho_j, rho0);
-        }
+        const V g = grad.template at_slot<D>(i, q, xij, r2);
+        const double f_plain = grad.factor(q, r2);
+        const double xg_r2 = grad.plain(i) ? f_plain : xij.dot(g) / r2;
+        rate.add_same_material(xij, xg_r2, f_plain, g, Vol[j], v_i, head<D>(Vel[j]), rho_i, Rho[j], grho_j, rho0);
       }
       p.drho[i] = rate.rate(p.rho[i]);
       return;

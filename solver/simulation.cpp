@@ -59,6 +59,7 @@ Simulation::Simulation(State state, std::vector<std::unique_ptr<Effect>> effects
   // < 0: no speed limit (the scene reader resolves its default from the sound speeds).
   max_speed_ = numerics_.max_speed < 0.0 ? std::numeric_limits<double>::infinity() : numerics_.max_speed;
   st_.dt = time_.dt;
+  st_.bulk_fast_path = numerics_.bulk_fast_path;
   initial_particles_ = st_.p.n_local;
 }
 

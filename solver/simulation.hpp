@@ -30,6 +30,9 @@ struct NumericsSettings {
   double max_speed = -1.0;       // |v| above this is a failure; < 0: no limit (make_simulation
                                  // sets 10 x the largest sound speed in a scene with pressure)
   bool remove_lost = false;      // a particle past an open boundary is removed (else a failure)
+  // false: every pair pass takes its general loop, also for bulk particles (State::uniform_fluid);
+  // the results are the same bit for bit (tests/unit/test_fast_paths.cpp).
+  bool bulk_fast_path = true;
 };
 
 // Wall-clock seconds spent in each stage or effect, in the order first seen.

@@ -26,6 +26,9 @@ struct State {
   double time = 0.0;
   double dt = 0.0;
   std::int64_t step = 0;
+  // false: uniform_fluid() answers no, so the pair passes take their general loops everywhere
+  // (numerics.bulk_fast_path, to check that the bulk copies give the same results).
+  bool bulk_fast_path = true;
 
   int dim() const { return p.dim; }
   double rho0(std::size_t j) const { return rest_density[static_cast<std::size_t>(p.material[j])]; }
@@ -42,6 +45,7 @@ struct State {
   // fluid, where the pair loops take their fast path (no per-pair tests of phase and
   // material, no wall terms; the same arithmetic, so the same bits).
   bool uniform_fluid(std::size_t i) const {
+    if (!bulk_fast_path) return false;
     if (marks_current()) return (marks_[i] & kUniformFluid) != 0;
     return (scan(i) & kUniformFluid) != 0;
   }
