@@ -146,7 +146,7 @@ struct FluidForceSettings {
   bool walls = false;                  // ghost velocity for fluid-solid pairs
   // grad rho (renormalised with a plain kernel) summed in this pass, at x^{n+1} with rho^{n+1}:
   // what the Gradients effect would compute in its own pass before the forces, for a scene that
-  // needs grad rho only for the next step's continuity (registry.cpp decides).
+  // needs grad rho only for the next step's continuity (fluid_plan in fluid_declarations.cpp decides).
   bool density_gradient = false;
 };
 class FluidForces final : public Effect {

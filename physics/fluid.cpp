@@ -265,8 +265,8 @@ void FluidForces::force(State& st) {
     const MatD<D> gv_i = av && s_.av_reconstruct ? corner<D>(p.grad_v[i]) : MatD<D>::Zero();
     double F[D] = {};  // the force, in named scalars (an Eigen vector here stayed in memory: a store and load per pair)
     if (free_i && !continuity && st.uniform_fluid(i)) {
-      // Compiled twice, with and without the density gradient (a test per pair and its registers
-      // cost the plain bulk 7 % more instructions).
+      // Compiled twice, with and without the density gradient, so the plain bulk carries no
+      // test per pair for it.
       auto bulk = [&](auto with_grad) RHEO_INLINE_LAMBDA {
         constexpr bool G = decltype(with_grad)::value;
         // The bulk: every neighbour fluid of i's material. What the general loop below tests pair

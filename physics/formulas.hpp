@@ -14,8 +14,8 @@ inline double interface_distance(double chi, double h) { return 2.0 * h * (chi -
 
 // No-slip ghost velocity of solid s seen by fluid f: v_s + (d_s/d_f)(v_s - v_f)
 // (MODEL.md section 6). d_f is floored at sqrt(3) h / 12, which also bounds the ratio
-// (d_s <= h gives d_s/d_f <= 6.9). A Morris-style cap of 0.5 on the ratio was tried and moves the
-// effective wall: Poiseuille L2 error 7.1 % with the cap, 0.84 % without (15 across).
+// (d_s <= h gives d_s/d_f <= 6.9). The ratio is not capped (as Morris et al. do at 0.5): a cap
+// moves the effective wall (docs/design-measurements.md).
 // (Templated on the vector type: the pair loops use 2- or 3-component vectors.)
 template <class V>
 RHEO_INLINE V ghost_velocity(const V& v_s, const V& v_f, double chi_s, double chi_f, double h) {

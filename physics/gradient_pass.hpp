@@ -127,9 +127,7 @@ void Gradients::compute(State& st, Hook& hook) const {
       if (stored && st.uniform_fluid(i)) {
         // The bulk with the list's kernel factors, grad W = f x_ij: the sums in named scalars
         // (as Eigen accumulators they stayed in memory, a store and a load per pair and term),
-        // the same products in the same order as the loop below, so the same bits. (One loop for
-        // both bulk forms, g from the factor or from at_slot per pair, ran 2 % more instructions
-        // in the dam break.)
+        // the same products in the same order as the loop below, so the same bits.
         const Vec* __restrict X = p.x.data();
         const Vec* __restrict Vel = p.v.data();
         const double* __restrict Rho = do_rho ? p.rho.data() : nullptr;

@@ -4,7 +4,7 @@
 // fields it allocates and those it reads from neighbours, its stages, time-step bounds, thermo
 // columns and rules against the rest of the scene, and how it is created. The scene reader,
 // `rheo help effects`, configs/README.md's effect tables and the thermo header are made from
-// these declarations; physics/registry.cpp lists them, one line each, in the order of the step.
+// these declarations; physics/effect_list.inc lists them, one line each, in the order of the step.
 #include <cstdint>
 #include <functional>
 #include <map>

@@ -11,8 +11,7 @@
 // Forces inlining of the small per-pair accessors into the pair loops (GCC's heuristics gave
 // up on them in the larger loops, a call per pair).
 // RHEO_INLINE_LAMBDA goes after a lambda's parameter list, for a per-pair lambda called from
-// more than one loop (GCC outlined the bulk force pair once the density gradient joined it:
-// 25 % more instructions in that pass).
+// more than one loop (GCC outlines such a lambda otherwise: a call per pair).
 #if defined(__GNUC__)
 #define RHEO_INLINE inline __attribute__((always_inline))
 #define RHEO_INLINE_LAMBDA __attribute__((always_inline))
@@ -40,9 +39,9 @@ template <int D>
 RHEO_INLINE VecD<D> head(const Vec& v) { return v.template head<D>(); }
 template <int D>
 RHEO_INLINE MatD<D> corner(const Mat& m) { return m.template topLeftCorner<D, D>(); }
-// Element by element, each written once: a zero fill followed by a block copy made the compiler
+// Element by element, each written once: a zero fill followed by a block copy makes the compiler
 // store overlapping 16-byte halves and load them back across two stores (a failed store
-// forwarding, about 8 % of the 2D gradient pass's time, perf).
+// forwarding).
 template <int D>
 RHEO_INLINE Vec widen(const VecD<D>& v) {
   Vec r;

@@ -86,7 +86,7 @@ class KernelGradient {
   Vec plain(const Vec& xij, double r) const { return (k_.dWdr(r) / r) * xij; }
 
  private:
-  // (rk_basis fills H[0 .. nb-1]; inlined into a large pair loop, GCC no longer sees it.)
+  // (rk_basis fills H[0 .. nb-1]; inlined into a large pair loop, GCC cannot see that.)
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"

@@ -40,7 +40,7 @@ RHEO_INLINE void Kernel::fill(const double* __restrict r2, float* __restrict fac
 }
 
 // Compiled for AVX2 as well as the baseline, chosen at run time: square roots and divisions
-// four wide instead of two (the fill was an eighth of a Taylor-Green step). AVX2 without FMA
+// four wide instead of two (docs/design-measurements.md). AVX2 without FMA
 // rounds every operation as the baseline does, so both give the same bits.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))

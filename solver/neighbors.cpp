@@ -120,8 +120,8 @@ void NeighborList::build(const Particles& p, double cutoff, double support) {
 
 void NeighborList::build_candidates(const Particles& p, double cutoff) {
   const int dim = p.dim;
-  // (Cells of half the cutoff, a 5 x 5 stencil, test 30 % fewer pairs in 2D but took longer on
-  // the PySPH dam break: more cells to walk, and the candidates no longer come out in order.)
+  // Cells of at least the cutoff's size, a 3 x 3 (x 3) stencil: finer cells test fewer pairs but walk
+  // more cells and give the candidates out of order (docs/design-measurements.md).
   const CellGrid g = make_grid(p, cutoff);
   const std::size_t n_all = p.size();
   const std::int64_t n_cells = g.n[0] * g.n[1] * g.n[2];

@@ -49,8 +49,7 @@ class Halo {
 // place: the pairs now within the support first, the rest after them, each part in ascending j.
 // The pairs of i are slots begin(i) .. end(i) - 1, packed (one slot per pair, not per
 // candidate), and slot q's neighbour is js(i)[q]: the pair list is not a second copy of the j
-// indices (in 3D that copy was a fifth of the memory, 4 bytes a pair: about 440 B per particle
-// at 104 neighbours). The order is ascending j, a function of the positions alone, so the sums
+// indices (4 bytes a pair). The order is ascending j, a function of the positions alone, so the sums
 // built from it depend neither on the thread count nor on the history of refilters (a restart
 // rebuilds the same lists).
 class NeighborList {
@@ -103,9 +102,9 @@ class NeighborList {
   // (scenes whose passes read W: reproducing kernels, shifting). f(r2, factor, value, n) fills
   // factor[k] and, unless value is null, value[k] from r2[k] = |x_ij|^2 for one particle's n
   // pairs (Kernel::pair_values). The factor in single precision (4 bytes a slot, relative error
-  // 6e-8, the same for (i, j) and (j, i), so pair forces stay antisymmetric), W in double: W in
-  // single precision as well moved the PySPH Taylor-Green's L1 speed error at t = 2 from 0.65 %
-  // to 0.82 % (RK1 moments and gradients are built from W; the factor alone in single: 0.72 %).
+  // 6e-8, the same for (i, j) and (j, i), so pair forces stay antisymmetric), W in double: RK1
+  // moments and gradients are built from W, and W in single precision costs accuracy
+  // (docs/design-measurements.md).
   // build and compact without f discard them; a pass that finds none computes the kernel
   // itself (KernelGradient).
   void keep_kernel_values(bool on) { keep_values_ = on; }
@@ -138,9 +137,8 @@ class NeighborList {
   // Resizes to `size`, for contents that are written anew after it (the old ones are dropped),
   // growing the capacity by 5 % beyond it when it must grow (the pair count moves a little every
   // step; the default doubling would hold up to twice the memory). The old buffer is freed
-  // before the new one is taken: a reserve would copy into the new one with both alive, the
-  // peak of a 3D run (heaptrack, when the pair list was a copy of the j indices: one list of 4
-  // bytes a pair twice, about 400 B per particle at 100 neighbours).
+  // before the new one is taken: a reserve would copy into the new one with both alive, which
+  // sets the memory peak of a 3D run.
   template <class T>
   static void fit(std::vector<T>& v, std::size_t size) {
     if (size > v.capacity()) {

@@ -142,9 +142,8 @@ void Particles::assign_owned(const Particles& src) {
     });
   };
   each_pair([&](auto& dst, const auto& from) { dst.resize(from.empty() ? 0 : n_local); });
-  // One parallel region for all fields: a region per field cost more than the copy itself
-  // in small scenes (the PySPH dam break, 3938 particles: the check took 2.9 % of the step on
-  // one thread, 6.7 % on two).
+  // One parallel region for all fields: a region per field costs more than the copy itself
+  // in small scenes.
 #pragma omp parallel
   each_pair([&](auto& dst, const auto& from) {
     const auto n = static_cast<std::ptrdiff_t>(dst.size());

@@ -3,8 +3,8 @@
 // shares its cores (a sweep, several jobs on a node, a loaded CI machine).
 //
 // A step has many parallel loops, each ending in a barrier. When another process holds a core,
-// one of the run's threads is descheduled and the others wait at every barrier for it: on two
-// cores, two 2-thread runs side by side each ran 7.5 times slower than alone. The governor
+// one of the run's threads is descheduled and the others wait at every barrier for it, so two
+// runs sharing the cores each run many times slower than alone (docs/contention.md). The governor
 // measures the time the run's threads spend runnable but waiting for a core (the kernel's run
 // delay, /proc/self/task/*/schedstat); when that is a large share of the wall time it lowers
 // the thread count, and it probes the higher count again now and then, keeping it when the
