@@ -634,27 +634,43 @@ void check_body_points(const Scene& sc, const std::vector<bool>& ok, const std::
     }
 }
 
-Scene read_scene(const YAML::Node& root, const std::string& file) {
-  Scene sc;
-  sc.path = file;
-  ErrorList errors(file);
-  YAML::Node resolved(YAML::NodeType::Map);
-  MapReader top(errors, root, "", resolved, 1);
+// Reads a scene section by section, each a method, then checks the rules between sections.
+// Every problem goes to `errors`, and read() throws them all at once (SceneError).
+class SceneReader {
+ public:
+  SceneReader(const YAML::Node& root, const std::string& file)
+      : errors(file), resolved(YAML::NodeType::Map), top(errors, root, "", resolved, 1), unread(file) {
+    sc.path = file;
+  }
 
-  // dimension
-  sc.dim = static_cast<int>(top.maybe_integer("dimension").value_or(0));
-  if (!top.has("dimension")) top.require(false, "dimension", "missing required key (2 or 3)");
-  else top.require(sc.dim == 2 || sc.dim == 3, "dimension", "expected 2 or 3");
-  if (sc.dim != 2 && sc.dim != 3) sc.dim = 2;
-  const int dim = sc.dim;
-  top.text("title", "");
-  // A missing section or sub-map is reported once; what its reader would say about the keys
-  // inside it goes here, unread.
-  ErrorList unread(file);
-  bool domain_ok = false;  // lo and hi read without errors: bodies are checked against them
+  Scene read() {
+    read_dimension();
+    read_domain();
+    read_kernel();
+    read_materials();  // before effects, so that effects can name them
+    read_effect_section();
+    read_bodies();
+    read_time();
+    read_output();
+    read_numerics();
+    top.finish();
+    check_rules();
+    if (!errors.empty()) throw SceneError(errors.messages());
+    sc.resolved = resolved;
+    return std::move(sc);
+  }
 
-  // domain
-  {
+ private:
+  void read_dimension() {
+    sc.dim = static_cast<int>(top.maybe_integer("dimension").value_or(0));
+    if (!top.has("dimension")) top.require(false, "dimension", "missing required key (2 or 3)");
+    else top.require(sc.dim == 2 || sc.dim == 3, "dimension", "expected 2 or 3");
+    if (sc.dim != 2 && sc.dim != 3) sc.dim = 2;
+    dim = sc.dim;
+    top.text("title", "");
+  }
+
+  void read_domain() {
     YAML::Node o(YAML::NodeType::Map);
     if (!top.has("domain")) top.require(false, "domain", "missing required key (a map with lo, hi, boundary)");
     top.touch("domain");
@@ -690,8 +706,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     resolved["domain"] = o;
   }
 
-  // kernel
-  {
+  void read_kernel() {
     YAML::Node o(YAML::NodeType::Map);
     if (!top.has("kernel")) top.require(false, "kernel", "missing required key (a map with type, support_radius)");
     top.touch("kernel");
@@ -714,10 +729,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
                    "a periodic axis must be at least twice the support radius long");
   }
 
-  // materials (before effects so effects can name them)
-  std::set<std::string> melting_materials;
-  std::map<std::string, YAML::Mark> material_at, eos_type_at;  // for the checks between sections
-  {
+  void read_materials() {
     YAML::Node o(YAML::NodeType::Map);
     top.touch("materials");
     const YAML::Node raw = top.raw("materials");
@@ -778,26 +790,31 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     resolved["materials"] = o;
   }
 
-  for (const Material& m : sc.materials) sc.melt_temperature_given.push_back(melting_materials.count(m.name) > 0);
+  void read_effect_section() {
+    for (const Material& m : sc.materials) sc.melt_temperature_given.push_back(melting_materials.count(m.name) > 0);
+    facts = scene_facts(sc);
+    read_effects(top, sc, facts, effect_at, option_at);
+    thermal = facts.needs(Field::thermal);
+  }
 
-  // effects
-  std::map<std::string, YAML::Mark> effect_at;
-  Marks option_at;
-  SceneFacts facts = scene_facts(sc);
-  read_effects(top, sc, facts, effect_at, option_at);
-  const bool thermal = facts.needs(Field::thermal);
+  // What the bodies' readers gather for the checks made once every body is read.
+  struct BodyTally {
+    std::vector<bool> body_geometry_ok;
+    std::vector<YAML::Mark> body_shape_at;
+    std::vector<std::vector<FieldExpression>> body_fields;
+    // The particles' memory must fit in the machine's (checked before any lattice point is made).
+    double memory = 0.0;
+    std::string memory_is;
+    double lattice_sites_total = 0.0, lattice_bytes_total = 0.0, largest_sites = -1.0;
+    YAML::Mark largest_lattice_at;
+    std::string largest_lattice_path = "bodies";
+    YAML::Node out{YAML::NodeType::Sequence};
+  };
 
-  // bodies
-  std::vector<bool> body_geometry_ok;
-  std::vector<YAML::Mark> body_shape_at;
-  std::vector<std::vector<FieldExpression>> body_fields;
-  // The particles' memory must fit in the machine's (checked before any lattice point is made).
-  const auto [memory, memory_is] = usable_memory();
-  double lattice_sites_total = 0.0, lattice_bytes_total = 0.0, largest_sites = -1.0;
-  YAML::Mark largest_lattice_at = top.mark("bodies");
-  std::string largest_lattice_path = "bodies";
-  {
-    YAML::Node o(YAML::NodeType::Sequence);
+  void read_bodies() {
+    BodyTally t;
+    std::tie(t.memory, t.memory_is) = usable_memory();
+    t.largest_lattice_at = top.mark("bodies");
     top.touch("bodies");
     const YAML::Node raw = top.raw("bodies");
     if (!top.has("bodies")) {
@@ -805,157 +822,158 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     } else if (!raw.IsSequence()) {
       top.require(false, "bodies", "expected a list of bodies, got " + describe(raw));
     } else {
-      for (std::size_t k = 0; k < raw.size(); ++k) {
-        BodySpec b;
-        YAML::Node bo(YAML::NodeType::Map);
-        const std::string path = "bodies[" + num(k) + "]";
-        MapReader r(errors, raw[k], path, bo, dim);
-        b.name = r.text("name", "body" + num(k));
-        const auto mat = r.text("material");
-        if (mat) {
-          int idx = -1;
-          std::vector<std::string> names;
-          for (std::size_t q = 0; q < sc.materials.size(); ++q) {
-            names.push_back(sc.materials[q].name);
-            if (sc.materials[q].name == *mat) idx = static_cast<int>(q);
-          }
-          if (idx < 0) {
-            std::string msg = "unknown material '" + *mat + "'";
-            const auto near = did_you_mean(*mat, names);
-            if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-            r.require(false, "material", msg);
-          }
-          b.material = std::max(idx, 0);
-        }
-        b.phase = r.choice("phase", {"fluid", "solid"}, "fluid") == "solid" ? Phase::solid : Phase::fluid;
-        const std::string motion = r.choice("motion", {"free", "fixed", "prescribed"}, "free");
-        b.motion = motion == "fixed" ? Motion::fixed : motion == "prescribed" ? Motion::prescribed : Motion::free;
-        const std::size_t errors_before = errors.messages().size();
-        {
-          YAML::Node so(YAML::NodeType::Map);
-          if (!r.has("shape")) r.require(false, "shape", "missing required key (box, disc or sphere)");
-          r.touch("shape");
-          MapReader s(r.has("shape") ? errors : unread, r.raw("shape"), r.path("shape"), so, dim);
-          b.shape = read_shape(s, dim);
-          s.finish();
-          bo["shape"] = so;
-        }
-        std::string l_key = "spacing";
-        YAML::Mark l_mark = r.mark("lattice");
-        {
-          YAML::Node lo(YAML::NodeType::Map);
-          if (!r.has("lattice")) r.require(false, "lattice", "missing required key (type and spacing)");
-          r.touch("lattice");
-          MapReader l(r.has("lattice") ? errors : unread, r.raw("lattice"), r.path("lattice"), lo, dim);
-          b.lattice = read_lattice(l, dim);
-          if (sc.support_radius > 0.0 && b.lattice.spacing >= sc.support_radius) {
-            if (l.has("number_density"))
-              l.require(false, "number_density",
-                        "gives spacing " + num(b.lattice.spacing) +
-                            ", expected < kernel.support_radius (" + num(sc.support_radius) + ")");
-            else
-              l.require(false, "spacing",
-                        "expected < kernel.support_radius (" + num(sc.support_radius) + "), got " +
-                            num(b.lattice.spacing));
-          }
-          l.finish();
-          bo["lattice"] = lo;
-          l_key = l.has("number_density") ? "number_density" : "spacing";
-          l_mark = l.mark(l_key);
-        }
-        // Shape and lattice without errors: lattice points can be made (checked below), once
-        // their count is known to fit in memory.
-        body_geometry_ok.push_back(errors.messages().size() == errors_before);
-        if (body_geometry_ok.back()) {
-          const double sites = lattice_sites(b, dim);
-          lattice_sites_total += sites;
-          lattice_bytes_total += sites * bytes_per_particle(dim, sc.support_radius / b.lattice.spacing, sites);
-          if (sites > largest_sites) {
-            largest_sites = sites;
-            largest_lattice_at = l_mark;
-            largest_lattice_path = path + ".lattice." + l_key;
-          }
-          if (!(lattice_bytes_total <= memory)) body_geometry_ok.back() = false;
-        }
-        body_shape_at.push_back(r.mark("shape"));
-        b.allow_overlap = r.boolean("allow_overlap", false);
-        b.velocity = read_velocity(r, dim);
-        body_fields.emplace_back();
-        if (b.velocity.kind == VelocitySpec::Kind::expression) {
-          const YAML::Node given = r.raw("velocity")["expression"];
-          for (std::size_t a = 0; a < b.velocity.expression.size() && a < given.size(); ++a) {
-            const std::string& text = b.velocity.expression[a];
-            bool parses = true;
-            try {
-              (void)Expression::parse(text);
-            } catch (const std::exception&) {
-              parses = false;  // already reported
-            }
-            if (parses)
-              body_fields.back().push_back({text, path + ".velocity.expression[" + num(a) + "]", given[a].Mark()});
-          }
-        }
-        if (r.has("mass")) {
-          b.mass = r.number("mass", -1.0);
-          r.require(b.mass > 0.0, "mass", "expected > 0, got " + num(b.mass));
-        }
-        b.hydrostatic = r.boolean("hydrostatic", false);
-        if (thermal) {
-          if (r.raw("temperature").IsMap()) {
-            r.touch("temperature");
-            YAML::Node to(YAML::NodeType::Map);
-            MapReader t(errors, r.raw("temperature"), r.path("temperature"), to, dim);
-            const auto expr = t.text("expression");
-            if (expr) {
-              try {
-                (void)Expression::parse(*expr);
-                b.temperature_expression = *expr;
-                body_fields.back().push_back({*expr, t.path("expression"), t.mark("expression")});
-              } catch (const std::exception& ex) {
-                t.require(false, "expression", "cannot parse '" + excerpt(*expr) + "': " + ex.what());
-              }
-            }
-            t.finish();
-            bo["temperature"] = to;
-          } else {
-            b.temperature = r.number("temperature", 0.0);
-          }
-          b.hold_temperature = r.boolean("hold_temperature", false);
-        }
-        r.require(!(b.hydrostatic && !facts.has("gravity") && !facts.has("body_force")), "hydrostatic",
-                  "needs effect 'gravity' (or 'body_force') for the pressure profile");
-        r.require(!(b.motion == Motion::fixed && b.velocity.kind == VelocitySpec::Kind::constant &&
-                    !b.velocity.value.isZero()),
-                  "velocity", "a fixed body cannot have a velocity; use motion: prescribed");
-        // Inside the domain along non-periodic axes.
-        Vec lo, hi;
-        b.shape.bounds(dim, lo, hi);
-        for (int a = 0; a < dim && domain_ok && body_geometry_ok.back(); ++a) {
-          if (sc.domain.periodic(a)) continue;
-          if (lo[a] < sc.domain.lo[a] - 1e-12 || hi[a] > sc.domain.hi[a] + 1e-12) {
-            r.require(false, "shape", "body reaches outside the domain along " +
-                                          std::string(1, "xyz"[a]) + ": it spans " + num(lo[a]) +
-                                          " .. " + num(hi[a]) + ", the domain " +
-                                          num(sc.domain.lo[a]) + " .. " + num(sc.domain.hi[a]));
-            break;
-          }
-        }
-        r.finish();
-        o.push_back(bo);
-        sc.bodies.push_back(b);
-      }
+      for (std::size_t k = 0; k < raw.size(); ++k) read_body(k, raw[k], t);
     }
-    resolved["bodies"] = o;
-    if (!(lattice_bytes_total <= memory))
-      errors.add(largest_lattice_at, largest_lattice_path,
+    resolved["bodies"] = t.out;
+    if (!(t.lattice_bytes_total <= t.memory))
+      errors.add(t.largest_lattice_at, t.largest_lattice_path,
                  fmt::format("the bodies' lattices would make up to {:.3g} particles, needing about {} of "
                              "memory; {} {}: use a coarser lattice or a smaller body",
-                             lattice_sites_total, bytes_text(lattice_bytes_total), memory_is, bytes_text(memory)));
-    check_body_points(sc, body_geometry_ok, body_shape_at, body_fields, errors);
+                             t.lattice_sites_total, bytes_text(t.lattice_bytes_total), t.memory_is, bytes_text(t.memory)));
+    check_body_points(sc, t.body_geometry_ok, t.body_shape_at, t.body_fields, errors);
   }
 
-  // time
-  {
+  void read_body(std::size_t k, const YAML::Node& node, BodyTally& tally) {
+    BodySpec b;
+    YAML::Node bo(YAML::NodeType::Map);
+    const std::string path = "bodies[" + num(k) + "]";
+    MapReader r(errors, node, path, bo, dim);
+    b.name = r.text("name", "body" + num(k));
+    const auto mat = r.text("material");
+    if (mat) {
+      int idx = -1;
+      std::vector<std::string> names;
+      for (std::size_t q = 0; q < sc.materials.size(); ++q) {
+        names.push_back(sc.materials[q].name);
+        if (sc.materials[q].name == *mat) idx = static_cast<int>(q);
+      }
+      if (idx < 0) {
+        std::string msg = "unknown material '" + *mat + "'";
+        const auto near = did_you_mean(*mat, names);
+        if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+        r.require(false, "material", msg);
+      }
+      b.material = std::max(idx, 0);
+    }
+    b.phase = r.choice("phase", {"fluid", "solid"}, "fluid") == "solid" ? Phase::solid : Phase::fluid;
+    const std::string motion = r.choice("motion", {"free", "fixed", "prescribed"}, "free");
+    b.motion = motion == "fixed" ? Motion::fixed : motion == "prescribed" ? Motion::prescribed : Motion::free;
+    const std::size_t errors_before = errors.messages().size();
+    {
+      YAML::Node so(YAML::NodeType::Map);
+      if (!r.has("shape")) r.require(false, "shape", "missing required key (box, disc or sphere)");
+      r.touch("shape");
+      MapReader s(r.has("shape") ? errors : unread, r.raw("shape"), r.path("shape"), so, dim);
+      b.shape = read_shape(s, dim);
+      s.finish();
+      bo["shape"] = so;
+    }
+    std::string l_key = "spacing";
+    YAML::Mark l_mark = r.mark("lattice");
+    {
+      YAML::Node lo(YAML::NodeType::Map);
+      if (!r.has("lattice")) r.require(false, "lattice", "missing required key (type and spacing)");
+      r.touch("lattice");
+      MapReader l(r.has("lattice") ? errors : unread, r.raw("lattice"), r.path("lattice"), lo, dim);
+      b.lattice = read_lattice(l, dim);
+      if (sc.support_radius > 0.0 && b.lattice.spacing >= sc.support_radius) {
+        if (l.has("number_density"))
+          l.require(false, "number_density",
+                    "gives spacing " + num(b.lattice.spacing) +
+                        ", expected < kernel.support_radius (" + num(sc.support_radius) + ")");
+        else
+          l.require(false, "spacing",
+                    "expected < kernel.support_radius (" + num(sc.support_radius) + "), got " +
+                        num(b.lattice.spacing));
+      }
+      l.finish();
+      bo["lattice"] = lo;
+      l_key = l.has("number_density") ? "number_density" : "spacing";
+      l_mark = l.mark(l_key);
+    }
+    // Shape and lattice without errors: lattice points can be made (checked below), once
+    // their count is known to fit in memory.
+    tally.body_geometry_ok.push_back(errors.messages().size() == errors_before);
+    if (tally.body_geometry_ok.back()) {
+      const double sites = lattice_sites(b, dim);
+      tally.lattice_sites_total += sites;
+      tally.lattice_bytes_total += sites * bytes_per_particle(dim, sc.support_radius / b.lattice.spacing, sites);
+      if (sites > tally.largest_sites) {
+        tally.largest_sites = sites;
+        tally.largest_lattice_at = l_mark;
+        tally.largest_lattice_path = path + ".lattice." + l_key;
+      }
+      if (!(tally.lattice_bytes_total <= tally.memory)) tally.body_geometry_ok.back() = false;
+    }
+    tally.body_shape_at.push_back(r.mark("shape"));
+    b.allow_overlap = r.boolean("allow_overlap", false);
+    b.velocity = read_velocity(r, dim);
+    tally.body_fields.emplace_back();
+    if (b.velocity.kind == VelocitySpec::Kind::expression) {
+      const YAML::Node given = r.raw("velocity")["expression"];
+      for (std::size_t a = 0; a < b.velocity.expression.size() && a < given.size(); ++a) {
+        const std::string& text = b.velocity.expression[a];
+        bool parses = true;
+        try {
+          (void)Expression::parse(text);
+        } catch (const std::exception&) {
+          parses = false;  // already reported
+        }
+        if (parses)
+          tally.body_fields.back().push_back({text, path + ".velocity.expression[" + num(a) + "]", given[a].Mark()});
+      }
+    }
+    if (r.has("mass")) {
+      b.mass = r.number("mass", -1.0);
+      r.require(b.mass > 0.0, "mass", "expected > 0, got " + num(b.mass));
+    }
+    b.hydrostatic = r.boolean("hydrostatic", false);
+    if (thermal) {
+      if (r.raw("temperature").IsMap()) {
+        r.touch("temperature");
+        YAML::Node to(YAML::NodeType::Map);
+        MapReader t(errors, r.raw("temperature"), r.path("temperature"), to, dim);
+        const auto expr = t.text("expression");
+        if (expr) {
+          try {
+            (void)Expression::parse(*expr);
+            b.temperature_expression = *expr;
+            tally.body_fields.back().push_back({*expr, t.path("expression"), t.mark("expression")});
+          } catch (const std::exception& ex) {
+            t.require(false, "expression", "cannot parse '" + excerpt(*expr) + "': " + ex.what());
+          }
+        }
+        t.finish();
+        bo["temperature"] = to;
+      } else {
+        b.temperature = r.number("temperature", 0.0);
+      }
+      b.hold_temperature = r.boolean("hold_temperature", false);
+    }
+    r.require(!(b.hydrostatic && !facts.has("gravity") && !facts.has("body_force")), "hydrostatic",
+              "needs effect 'gravity' (or 'body_force') for the pressure profile");
+    r.require(!(b.motion == Motion::fixed && b.velocity.kind == VelocitySpec::Kind::constant &&
+                !b.velocity.value.isZero()),
+              "velocity", "a fixed body cannot have a velocity; use motion: prescribed");
+    // Inside the domain along non-periodic axes.
+    Vec lo, hi;
+    b.shape.bounds(dim, lo, hi);
+    for (int a = 0; a < dim && domain_ok && tally.body_geometry_ok.back(); ++a) {
+      if (sc.domain.periodic(a)) continue;
+      if (lo[a] < sc.domain.lo[a] - 1e-12 || hi[a] > sc.domain.hi[a] + 1e-12) {
+        r.require(false, "shape", "body reaches outside the domain along " +
+                                      std::string(1, "xyz"[a]) + ": it spans " + num(lo[a]) +
+                                      " .. " + num(hi[a]) + ", the domain " +
+                                      num(sc.domain.lo[a]) + " .. " + num(sc.domain.hi[a]));
+        break;
+      }
+    }
+    r.finish();
+    tally.out.push_back(bo);
+    sc.bodies.push_back(b);
+  }
+
+  void read_time() {
     YAML::Node o(YAML::NodeType::Map);
     if (!top.has("time")) top.require(false, "time", "missing required key (dt and steps or end_time)");
     top.touch("time");
@@ -986,8 +1004,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     resolved["time"] = o;
   }
 
-  // output
-  {
+  void read_output() {
     YAML::Node o(YAML::NodeType::Map);
     top.touch("output");
     MapReader r(errors, top.raw("output"), "output", o, dim);
@@ -1046,8 +1063,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     resolved["output"] = o;
   }
 
-  // numerics
-  {
+  void read_numerics() {
     YAML::Node o(YAML::NodeType::Map);
     top.touch("numerics");
     MapReader r(errors, top.raw("numerics"), "numerics", o, dim);
@@ -1072,43 +1088,59 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
     r.finish();
     resolved["numerics"] = o;
   }
-  top.finish();
 
-  // ---- contradictions and missing inputs ------------------------------------------------
-  // The rules of each listed effect (its declaration's check), placed at the key they are about:
-  // an option given in the scene, the effect's name, a material's name, or the effects section.
-  facts = scene_facts(sc);
-  RuleReport report;
-  report.add = [&](const std::string& path, const std::string& message) {
-    YAML::Mark at = top.mark("effects");
-    if (auto it = option_at.find(path); it != option_at.end()) {
-      at = it->second;
-    } else if (path.rfind("effects.", 0) == 0) {
-      const std::string name = path.substr(8, path.find_first_of(".[", 8) - 8);
-      if (auto e = effect_at.find(name); e != effect_at.end()) at = e->second;
-    } else if (path.rfind("materials.", 0) == 0) {
-      const std::string name = path.substr(10, path.find('.', 10) - 10);
-      if (auto m = material_at.find(name); m != material_at.end()) at = m->second;
-    }
-    errors.add(at, path, message);
-  };
-  check_effects(facts, report);
-  // A material law that needs an effect.
-  std::vector<bool> free_material(sc.materials.size(), false);
-  for (const BodyFacts& b : facts.bodies)
-    if (b.motion == Motion::free && static_cast<std::size_t>(b.material) < sc.materials.size())
-      free_material[static_cast<std::size_t>(b.material)] = true;
-  for (std::size_t k = 0; k < sc.materials.size(); ++k)
-    if (free_material[k] && sc.materials[k].eos.type == EosType::ideal_gas && !thermal)
-      errors.add(eos_type_at[sc.materials[k].name], "materials." + sc.materials[k].name + ".eos.type",
-                 "ideal_gas needs the specific energy: add effect 'heat_conduction', 'phase_change' or 'heating'");
-  if (sc.rk_order >= 0 && sc.kernel_base != KernelBase::quintic)
-    errors.add(top.mark("kernel"), "kernel", "RK kernels correct the quintic spline");
+  // Contradictions and missing inputs.
+  void check_rules() {
+    // The rules of each listed effect (its declaration's check), placed at the key they are about:
+    // an option given in the scene, the effect's name, a material's name, or the effects section.
+    facts = scene_facts(sc);
+    RuleReport report;
+    report.add = [&](const std::string& path, const std::string& message) {
+      YAML::Mark at = top.mark("effects");
+      if (auto it = option_at.find(path); it != option_at.end()) {
+        at = it->second;
+      } else if (path.rfind("effects.", 0) == 0) {
+        const std::string name = path.substr(8, path.find_first_of(".[", 8) - 8);
+        if (auto e = effect_at.find(name); e != effect_at.end()) at = e->second;
+      } else if (path.rfind("materials.", 0) == 0) {
+        const std::string name = path.substr(10, path.find('.', 10) - 10);
+        if (auto m = material_at.find(name); m != material_at.end()) at = m->second;
+      }
+      errors.add(at, path, message);
+    };
+    check_effects(facts, report);
+    // A material law that needs an effect.
+    std::vector<bool> free_material(sc.materials.size(), false);
+    for (const BodyFacts& b : facts.bodies)
+      if (b.motion == Motion::free && static_cast<std::size_t>(b.material) < sc.materials.size())
+        free_material[static_cast<std::size_t>(b.material)] = true;
+    for (std::size_t k = 0; k < sc.materials.size(); ++k)
+      if (free_material[k] && sc.materials[k].eos.type == EosType::ideal_gas && !thermal)
+        errors.add(eos_type_at[sc.materials[k].name], "materials." + sc.materials[k].name + ".eos.type",
+                   "ideal_gas needs the specific energy: add effect 'heat_conduction', 'phase_change' or 'heating'");
+    if (sc.rk_order >= 0 && sc.kernel_base != KernelBase::quintic)
+      errors.add(top.mark("kernel"), "kernel", "RK kernels correct the quintic spline");
+  
+  }
 
-  if (!errors.empty()) throw SceneError(errors.messages());
-  sc.resolved = resolved;
-  return sc;
-}
+  Scene sc;
+  ErrorList errors;
+  YAML::Node resolved;
+  MapReader top;
+  // A missing section or sub-map is reported once; what its reader would say about the keys
+  // inside it goes here, unread.
+  ErrorList unread;
+  int dim = 2;
+  bool domain_ok = false;  // lo and hi read without errors: bodies are checked against them
+  std::set<std::string> melting_materials;
+  std::map<std::string, YAML::Mark> material_at, eos_type_at;  // for the checks between sections
+  std::map<std::string, YAML::Mark> effect_at;  // each listed effect's key
+  Marks option_at;                              // each effect option the scene gives
+  SceneFacts facts;
+  bool thermal = false;  // a listed effect allocates the specific energy
+};
+
+Scene read_scene(const YAML::Node& root, const std::string& file) { return SceneReader(root, file).read(); }
 
 // A YAML syntax error, in the user's terms where yaml-cpp's words are obscure. A tab in the
 // indentation, which YAML forbids, is named at the tab rather than where the parser gave up.

@@ -15,8 +15,16 @@ import sys
 START = re.compile(r"^(  )?[A-Za-z_][\w:<>,\s\*&~]*\b([\w:~]+)\s*\([^;]*$")
 
 
+def code_only(line):
+    """The line without comments, string and character literals (their braces do not count)."""
+    line = re.sub(r'"(\\.|[^"\\])*"', '""', line)
+    line = re.sub(r"'(\\.|[^'\\])'", "''", line)
+    return line.split("//")[0]
+
+
 def functions(path):
-    lines = open(path, encoding="utf-8").read().split("\n")
+    lines = [code_only(l) for l in open(path, encoding="utf-8").read().split("\n")]
+    raw = open(path, encoding="utf-8").read().split("\n")
     k = 0
     while k < len(lines):
         line = lines[k]
@@ -38,7 +46,7 @@ def functions(path):
             if depth <= 0:
                 end = e
                 break
-        reason = lines[k - 1].strip() if k > 0 else ""
+        reason = raw[k - 1].strip() if k > 0 else ""
         yield m.group(2), k + 1, end - k + 1, reason.startswith("// long:")
         k = end + 1
 
