@@ -839,25 +839,27 @@ class SceneReader {
     const std::string path = "bodies[" + num(k) + "]";
     MapReader r(errors, node, path, bo, dim);
     b.name = r.text("name", "body" + num(k));
-    const auto mat = r.text("material");
-    if (mat) {
-      int idx = -1;
-      std::vector<std::string> names;
-      for (std::size_t q = 0; q < sc.materials.size(); ++q) {
-        names.push_back(sc.materials[q].name);
-        if (sc.materials[q].name == *mat) idx = static_cast<int>(q);
-      }
-      if (idx < 0) {
-        std::string msg = "unknown material '" + *mat + "'";
-        const auto near = did_you_mean(*mat, names);
-        if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-        r.require(false, "material", msg);
-      }
-      b.material = std::max(idx, 0);
-    }
+    if (const auto mat = r.text("material")) b.material = std::max(material_index(r, "material", *mat, sc.materials), 0);
     b.phase = r.choice("phase", {"fluid", "solid"}, "fluid") == "solid" ? Phase::solid : Phase::fluid;
     const std::string motion = r.choice("motion", {"free", "fixed", "prescribed"}, "free");
     b.motion = motion == "fixed" ? Motion::fixed : motion == "prescribed" ? Motion::prescribed : Motion::free;
+    read_body_geometry(r, path, b, bo, tally);
+    b.allow_overlap = r.boolean("allow_overlap", false);
+    tally.body_fields.emplace_back();
+    read_body_initial_state(r, path, b, bo, tally.body_fields.back());
+    r.require(!(b.hydrostatic && !facts.has("gravity") && !facts.has("body_force")), "hydrostatic",
+              "needs effect 'gravity' (or 'body_force') for the pressure profile");
+    r.require(!(b.motion == Motion::fixed && b.velocity.kind == VelocitySpec::Kind::constant &&
+                !b.velocity.value.isZero()),
+              "velocity", "a fixed body cannot have a velocity; use motion: prescribed");
+    if (domain_ok && tally.body_geometry_ok.back()) check_body_in_domain(r, b);
+    r.finish();
+    tally.out.push_back(bo);
+    sc.bodies.push_back(b);
+  }
+
+  // Shape and lattice, and the tally of lattice sites against the machine's memory.
+  void read_body_geometry(MapReader& r, const std::string& path, BodySpec& b, YAML::Node& bo, BodyTally& tally) {
     const std::size_t errors_before = errors.messages().size();
     {
       YAML::Node so(YAML::NodeType::Map);
@@ -891,7 +893,7 @@ class SceneReader {
       l_key = l.has("number_density") ? "number_density" : "spacing";
       l_mark = l.mark(l_key);
     }
-    // Shape and lattice without errors: lattice points can be made (checked below), once
+    // Shape and lattice without errors: lattice points can be made (checked later), once
     // their count is known to fit in memory.
     tally.body_geometry_ok.push_back(errors.messages().size() == errors_before);
     if (tally.body_geometry_ok.back()) {
@@ -906,9 +908,13 @@ class SceneReader {
       if (!(tally.lattice_bytes_total <= tally.memory)) tally.body_geometry_ok.back() = false;
     }
     tally.body_shape_at.push_back(r.mark("shape"));
-    b.allow_overlap = r.boolean("allow_overlap", false);
+  }
+
+  // Velocity, mass, hydrostatic profile and (with thermal effects) temperature; each field
+  // given as an expression goes to `fields`, to be checked finite at every particle.
+  void read_body_initial_state(MapReader& r, const std::string& path, BodySpec& b, YAML::Node& bo,
+                               std::vector<FieldExpression>& fields) {
     b.velocity = read_velocity(r, dim);
-    tally.body_fields.emplace_back();
     if (b.velocity.kind == VelocitySpec::Kind::expression) {
       const YAML::Node given = r.raw("velocity")["expression"];
       for (std::size_t a = 0; a < b.velocity.expression.size() && a < given.size(); ++a) {
@@ -919,8 +925,7 @@ class SceneReader {
         } catch (const std::exception&) {
           parses = false;  // already reported
         }
-        if (parses)
-          tally.body_fields.back().push_back({text, path + ".velocity.expression[" + num(a) + "]", given[a].Mark()});
+        if (parses) fields.push_back({text, path + ".velocity.expression[" + num(a) + "]", given[a].Mark()});
       }
     }
     if (r.has("mass")) {
@@ -928,49 +933,42 @@ class SceneReader {
       r.require(b.mass > 0.0, "mass", "expected > 0, got " + num(b.mass));
     }
     b.hydrostatic = r.boolean("hydrostatic", false);
-    if (thermal) {
-      if (r.raw("temperature").IsMap()) {
-        r.touch("temperature");
-        YAML::Node to(YAML::NodeType::Map);
-        MapReader t(errors, r.raw("temperature"), r.path("temperature"), to, dim);
-        const auto expr = t.text("expression");
-        if (expr) {
-          try {
-            (void)Expression::parse(*expr);
-            b.temperature_expression = *expr;
-            tally.body_fields.back().push_back({*expr, t.path("expression"), t.mark("expression")});
-          } catch (const std::exception& ex) {
-            t.require(false, "expression", "cannot parse '" + excerpt(*expr) + "': " + ex.what());
-          }
+    if (!thermal) return;
+    if (r.raw("temperature").IsMap()) {
+      r.touch("temperature");
+      YAML::Node to(YAML::NodeType::Map);
+      MapReader t(errors, r.raw("temperature"), r.path("temperature"), to, dim);
+      const auto expr = t.text("expression");
+      if (expr) {
+        try {
+          (void)Expression::parse(*expr);
+          b.temperature_expression = *expr;
+          fields.push_back({*expr, t.path("expression"), t.mark("expression")});
+        } catch (const std::exception& ex) {
+          t.require(false, "expression", "cannot parse '" + excerpt(*expr) + "': " + ex.what());
         }
-        t.finish();
-        bo["temperature"] = to;
-      } else {
-        b.temperature = r.number("temperature", 0.0);
       }
-      b.hold_temperature = r.boolean("hold_temperature", false);
+      t.finish();
+      bo["temperature"] = to;
+    } else {
+      b.temperature = r.number("temperature", 0.0);
     }
-    r.require(!(b.hydrostatic && !facts.has("gravity") && !facts.has("body_force")), "hydrostatic",
-              "needs effect 'gravity' (or 'body_force') for the pressure profile");
-    r.require(!(b.motion == Motion::fixed && b.velocity.kind == VelocitySpec::Kind::constant &&
-                !b.velocity.value.isZero()),
-              "velocity", "a fixed body cannot have a velocity; use motion: prescribed");
-    // Inside the domain along non-periodic axes.
+    b.hold_temperature = r.boolean("hold_temperature", false);
+  }
+
+  // Inside the domain along the axes that are not periodic.
+  void check_body_in_domain(MapReader& r, const BodySpec& b) {
     Vec lo, hi;
     b.shape.bounds(dim, lo, hi);
-    for (int a = 0; a < dim && domain_ok && tally.body_geometry_ok.back(); ++a) {
+    for (int a = 0; a < dim; ++a) {
       if (sc.domain.periodic(a)) continue;
       if (lo[a] < sc.domain.lo[a] - 1e-12 || hi[a] > sc.domain.hi[a] + 1e-12) {
-        r.require(false, "shape", "body reaches outside the domain along " +
-                                      std::string(1, "xyz"[a]) + ": it spans " + num(lo[a]) +
-                                      " .. " + num(hi[a]) + ", the domain " +
-                                      num(sc.domain.lo[a]) + " .. " + num(sc.domain.hi[a]));
-        break;
+        r.require(false, "shape", "body reaches outside the domain along " + std::string(1, "xyz"[a]) + ": it spans " +
+                                      num(lo[a]) + " .. " + num(hi[a]) + ", the domain " + num(sc.domain.lo[a]) +
+                                      " .. " + num(sc.domain.hi[a]));
+        return;
       }
     }
-    r.finish();
-    tally.out.push_back(bo);
-    sc.bodies.push_back(b);
   }
 
   void read_time() {
