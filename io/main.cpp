@@ -18,6 +18,124 @@
 
 namespace {
 constexpr int kMaxThreads = 4096;
+
+// Everything the command line can say, filled in by CLI11.
+struct Command {
+  std::string scene_path, restart_dir;
+  std::vector<std::string> sets;
+  rheo::RunOptions run;
+  bool progress = false, no_progress = false;
+  std::string sweep_input, metrics;
+  std::vector<std::string> sweeps, sweep_sets;
+  rheo::SweepOptions sweep;
+  std::string topic, topic_name, table;
+  bool version = false;
+  CLI::App* run_cmd = nullptr;
+  CLI::App* check_cmd = nullptr;
+  CLI::App* sweep_cmd = nullptr;
+  CLI::App* help_cmd = nullptr;
+};
+
+void add_commands(CLI::App& app, Command& c) {
+  app.require_subcommand(0, 1);
+  app.add_flag("--version", c.version, "print the version, the commit and the build's options");
+
+  c.run_cmd = app.add_subcommand("run", "run a scene, or continue a run from its checkpoint");
+  auto* run = c.run_cmd;
+  auto* scene_opt = run->add_option("scene", c.scene_path, "scene file (YAML)");
+  auto* restart_opt =
+      run->add_option("--restart", c.restart_dir, "continue the run in this folder from its newest checkpoint");
+  scene_opt->excludes(restart_opt);
+  run->add_option("-o,--output", c.run.outdir, "output folder")->capture_default_str()->excludes(restart_opt);
+  run->add_option("--set", c.sets, "override a scene key: key.path=value (value parsed as YAML)");
+  run->add_option("--threads", c.run.threads, "OpenMP threads (default: all cores; on restart: the checkpoint's)")
+      ->check(CLI::Range(1, kMaxThreads));
+  run->add_flag("--fixed-threads", c.run.fixed_threads,
+                "use --threads threads throughout (default: fewer while other processes share the cores)");
+  run->add_flag("-f,--force", c.run.force, "overwrite an earlier run in the output folder");
+  run->add_flag("-q,--quiet", c.run.quiet, "log to the output folder only");
+  run->add_flag("-v,--verbose", c.run.verbose, "every diagnostic on each log line");
+  run->add_flag("--progress", c.progress, "live progress line (default: only when the output is a terminal)");
+  run->add_flag("--no-progress", c.no_progress, "no live progress line");
+
+  c.check_cmd = app.add_subcommand("check", "validate a scene and print what it would run");
+  c.check_cmd->add_option("scene", c.scene_path, "scene file (YAML)")->required();
+  c.check_cmd->add_option("--set", c.sets, "override a scene key: key.path=value");
+
+  c.sweep_cmd = app.add_subcommand("sweep", "run a scene over the cartesian product of swept keys");
+  auto* sweep = c.sweep_cmd;
+  sweep->add_option("input", c.sweep_input, "a scene (with --sweep) or a sweep file (YAML with scene and parameters)")
+      ->required();
+  sweep->add_option("--sweep", c.sweeps, "key.path=v1,v2,... (values parsed as YAML; repeat for more keys)");
+  sweep->add_option("--set", c.sweep_sets, "override a key in every case: key.path=value");
+  sweep->add_option("-o,--output", c.sweep.outdir, "sweep folder (one sub-folder per case)")->capture_default_str();
+  sweep->add_option("-j,--jobs", c.sweep.jobs, "cases run at once")->capture_default_str()->check(CLI::Range(1, 4096));
+  sweep->add_option("--threads", c.sweep.threads, "threads per case (default: cores / jobs)")
+      ->check(CLI::Range(1, kMaxThreads));
+  sweep->add_option("--metrics", c.metrics,
+                    "thermo.csv columns for summary.csv, comma-separated (default: kinetic_energy)");
+  sweep->add_option("--emit", c.sweep.emit, "write a job list instead of running: parallel (GNU parallel) or slurm")
+      ->check(CLI::IsMember({"parallel", "slurm"}));
+  sweep->add_flag("--summary", c.sweep.summary_only, "only (re)write summary.csv");
+
+  c.help_cmd = app.add_subcommand("help", "describe the effects a scene can list, from their declarations");
+  c.help_cmd->add_option("topic", c.topic, "effects")->required()->check(CLI::IsMember({"effects"}));
+  c.help_cmd->add_option("name", c.topic_name, "one effect (default: all, and the passes the solver makes from them)");
+  c.help_cmd->add_option("--table", c.table, "configs/README.md's Markdown table instead: options or rules")
+      ->check(CLI::IsMember({"options", "rules"}));
+}
+
+int help(const Command& c) {
+  if (!c.table.empty()) {
+    rheo::print_effect_table(std::cout, c.table);
+    return rheo::kExitOk;
+  }
+  if (rheo::print_effects(std::cout, c.topic_name)) return rheo::kExitOk;
+  std::cerr << "rheo: error: help effects: no effect '" << c.topic_name << "'";
+  const std::string near = rheo::did_you_mean(c.topic_name, rheo::effect_names());
+  if (!near.empty()) std::cerr << " (did you mean '" << near << "'?)";
+  std::cerr << "\n";
+  return rheo::kExitBadInput;
+}
+
+int sweep(const Command& c) {
+  rheo::SweepSpec spec;
+  const YAML::Node top = YAML::LoadFile(c.sweep_input);
+  if (top.IsMap() && top["parameters"]) spec = rheo::read_sweep_file(c.sweep_input);
+  else spec.scene = c.sweep_input;
+  for (const auto& s : c.sweep_sets) spec.fixed.push_back(s);
+  for (const auto& s : c.sweeps) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "rheo: error: --sweep " << s << ": expected key.path=v1,v2,...\n";
+      return rheo::kExitBadInput;
+    }
+    spec.parameters.emplace_back(s.substr(0, eq), rheo::split_sweep_values(s.substr(eq + 1)));
+  }
+  if (!c.metrics.empty()) spec.metrics = rheo::split_sweep_values(c.metrics);
+  rheo::SweepOptions opt = c.sweep;
+  opt.program = std::filesystem::canonical("/proc/self/exe").string();
+  return rheo::run_sweep(spec, opt);
+}
+
+// Runs the chosen command; exceptions are mapped to exit codes by the caller.
+int execute(Command& c) {
+  if (*c.help_cmd) return help(c);
+  if (c.progress) c.run.progress = 1;
+  if (c.no_progress) c.run.progress = 0;
+  if (*c.run_cmd && c.scene_path.empty() && c.restart_dir.empty()) {
+    std::cerr << "rheo: error: run: give a scene file, or --restart DIR\n";
+    return rheo::kExitBadInput;
+  }
+  if (*c.run_cmd && !c.restart_dir.empty()) return rheo::restart_run(c.restart_dir, c.sets, c.run);
+  if (*c.sweep_cmd) return sweep(c);
+  const rheo::Scene scene = rheo::load_scene(c.scene_path, c.sets);
+  if (*c.check_cmd) {
+    rheo::describe_scene(scene, std::cout);
+    return rheo::kExitOk;
+  }
+  return rheo::run_scene(scene, c.run);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -25,61 +143,8 @@ int main(int argc, char** argv) {
   // file, instead of killing the process with SIGXFSZ.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"rheo: mixed-phase SPH in the RHEO style"};
-  app.require_subcommand(0, 1);
-  bool version = false;
-  app.add_flag("--version", version, "print the version, the commit and the build's options");
-
-  std::string scene_path;
-  std::vector<std::string> sets;
-  rheo::RunOptions opt;
-
-  std::string restart_dir;
-  auto* run = app.add_subcommand("run", "run a scene, or continue a run from its checkpoint");
-  auto* scene_opt = run->add_option("scene", scene_path, "scene file (YAML)");
-  auto* restart_opt = run->add_option("--restart", restart_dir, "continue the run in this folder from its newest checkpoint");
-  scene_opt->excludes(restart_opt);
-  run->add_option("-o,--output", opt.outdir, "output folder")->capture_default_str()->excludes(restart_opt);
-  run->add_option("--set", sets, "override a scene key: key.path=value (value parsed as YAML)");
-  run->add_option("--threads", opt.threads, "OpenMP threads (default: all cores; on restart: the checkpoint's)")
-      ->check(CLI::Range(1, kMaxThreads));
-  run->add_flag("--fixed-threads", opt.fixed_threads,
-                "use --threads threads throughout (default: fewer while other processes share the cores)");
-  run->add_flag("-f,--force", opt.force, "overwrite an earlier run in the output folder");
-  run->add_flag("-q,--quiet", opt.quiet, "log to the output folder only");
-  run->add_flag("-v,--verbose", opt.verbose, "every diagnostic on each log line");
-  bool progress = false, no_progress = false;
-  run->add_flag("--progress", progress, "live progress line (default: only when the output is a terminal)");
-  run->add_flag("--no-progress", no_progress, "no live progress line");
-
-  auto* check = app.add_subcommand("check", "validate a scene and print what it would run");
-  check->add_option("scene", scene_path, "scene file (YAML)")->required();
-  check->add_option("--set", sets, "override a scene key: key.path=value");
-
-  std::string sweep_input;
-  std::vector<std::string> sweeps, sweep_sets;
-  std::string metrics;
-  rheo::SweepOptions sweep_opt;
-  auto* sweep = app.add_subcommand("sweep", "run a scene over the cartesian product of swept keys");
-  sweep->add_option("input", sweep_input, "a scene (with --sweep) or a sweep file (YAML with scene and parameters)")
-      ->required();
-  sweep->add_option("--sweep", sweeps, "key.path=v1,v2,... (values parsed as YAML; repeat for more keys)");
-  sweep->add_option("--set", sweep_sets, "override a key in every case: key.path=value");
-  sweep->add_option("-o,--output", sweep_opt.outdir, "sweep folder (one sub-folder per case)")->capture_default_str();
-  sweep->add_option("-j,--jobs", sweep_opt.jobs, "cases run at once")->capture_default_str()->check(CLI::Range(1, 4096));
-  sweep->add_option("--threads", sweep_opt.threads, "threads per case (default: cores / jobs)")
-      ->check(CLI::Range(1, kMaxThreads));
-  sweep->add_option("--metrics", metrics, "thermo.csv columns for summary.csv, comma-separated (default: kinetic_energy)");
-  sweep->add_option("--emit", sweep_opt.emit, "write a job list instead of running: parallel (GNU parallel) or slurm")
-      ->check(CLI::IsMember({"parallel", "slurm"}));
-  sweep->add_flag("--summary", sweep_opt.summary_only, "only (re)write summary.csv");
-
-  std::string topic, topic_name, table;
-  auto* help = app.add_subcommand("help", "describe the effects a scene can list, from their declarations");
-  help->add_option("topic", topic, "effects")->required()->check(CLI::IsMember({"effects"}));
-  help->add_option("name", topic_name, "one effect (default: all, and the passes the solver makes from them)");
-  help->add_option("--table", table, "configs/README.md's Markdown table instead: options or rules")
-      ->check(CLI::IsMember({"options", "rules"}));
-
+  Command c;
+  add_commands(app, c);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,8 +154,7 @@ int main(int argc, char** argv) {
               << "rheo: note: run 'rheo --help' or 'rheo COMMAND --help' for the options\n";
     return rheo::kExitBadInput;
   }
-
-  if (version) {
+  if (c.version) {
     std::cout << rheo::build_info().line() << "\n";
     return rheo::kExitOk;
   }
@@ -99,61 +163,18 @@ int main(int argc, char** argv) {
               << "rheo: note: run 'rheo --help' or 'rheo COMMAND --help' for the options\n";
     return rheo::kExitBadInput;
   }
-  if (*help) {
-    if (!table.empty()) {
-      rheo::print_effect_table(std::cout, table);
-      return rheo::kExitOk;
-    }
-    if (rheo::print_effects(std::cout, topic_name)) return rheo::kExitOk;
-    std::cerr << "rheo: error: help effects: no effect '" << topic_name << "'";
-    const std::string near = rheo::did_you_mean(topic_name, rheo::effect_names());
-    if (!near.empty()) std::cerr << " (did you mean '" << near << "'?)";
-    std::cerr << "\n";
-    return rheo::kExitBadInput;
-  }
-  if (progress) opt.progress = 1;
-  if (no_progress) opt.progress = 0;
-  if (*run && scene_path.empty() && restart_dir.empty()) {
-    std::cerr << "rheo: error: run: give a scene file, or --restart DIR\n";
-    return rheo::kExitBadInput;
-  }
-
   try {
-    if (*run && !restart_dir.empty()) return rheo::restart_run(restart_dir, sets, opt);
-    if (*sweep) {
-      rheo::SweepSpec spec;
-      const YAML::Node top = YAML::LoadFile(sweep_input);
-      if (top.IsMap() && top["parameters"]) spec = rheo::read_sweep_file(sweep_input);
-      else spec.scene = sweep_input;
-      for (const auto& s : sweep_sets) spec.fixed.push_back(s);
-      for (const auto& s : sweeps) {
-        const auto eq = s.find('=');
-        if (eq == std::string::npos || eq == 0) {
-          std::cerr << "rheo: error: --sweep " << s << ": expected key.path=v1,v2,...\n";
-          return rheo::kExitBadInput;
-        }
-        spec.parameters.emplace_back(s.substr(0, eq), rheo::split_sweep_values(s.substr(eq + 1)));
-      }
-      if (!metrics.empty()) spec.metrics = rheo::split_sweep_values(metrics);
-      sweep_opt.program = std::filesystem::canonical("/proc/self/exe").string();
-      return rheo::run_sweep(spec, sweep_opt);
-    }
-    const rheo::Scene scene = rheo::load_scene(scene_path, sets);
-    if (*check) {
-      rheo::describe_scene(scene, std::cout);
-      return rheo::kExitOk;
-    }
-    return rheo::run_scene(scene, opt);
+    return execute(c);
   } catch (const YAML::Exception& e) {
     // A file that cannot be opened has no position (a null mark).
-    std::cerr << sweep_input;
+    std::cerr << c.sweep_input;
     if (!e.mark.is_null()) std::cerr << ":" << e.mark.line + 1 << ":" << e.mark.column + 1;
     std::cerr << ": error: " << e.msg << "\n";
     return rheo::kExitBadInput;
   } catch (const rheo::InputError& e) {
     // Scene errors come as file:line:col lines; one found later (at set-up) is given the file.
     std::string msg = e.what();
-    const std::string file = *sweep ? sweep_input : scene_path.empty() ? restart_dir : scene_path;
+    const std::string file = *c.sweep_cmd ? c.sweep_input : c.scene_path.empty() ? c.restart_dir : c.scene_path;
     if (msg.find("error: ") == std::string::npos) msg = file + ": error: " + msg;
     else if (msg.rfind("error: ", 0) == 0) msg = file + ": " + msg;
     if (msg.empty() || msg.back() != '\n') msg += '\n';
