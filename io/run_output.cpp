@@ -13,9 +13,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <iostream>
+#include <iterator>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "io/build_info.hpp"
@@ -324,255 +325,326 @@ class Progress {
   bool shown_ = false;
 };
 
-// The run loop, for a fresh run (from == nullptr) and for a restarted one.
-// `sim` has been set up (fresh run) or holds the checkpoint's particles (restart).
-int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulation& sim, const Checkpoint* from,
-          const std::string& from_path) {
-  State& st = sim.state();
-  const bool resumed = from != nullptr;
-  if (resumed) remove_temporaries(out);
-  fs::create_directories(out / "frames");
-  write_atomically(out / "scene.resolved.yaml", "# " + sc.path + " with every default filled in and every --set applied\n# " +
-                                                    build_info().line() + "\n" + yaml_text(sc.resolved) + "\n");
-  write_atomically(out / "status", "running\n");
-  if (resumed) truncate_thermo(out / "thermo.csv", from->run.step);
-  Log log(out / "log.txt", opt.quiet, resumed);
-  Thermo thermo(out / "thermo.csv", resumed);
-  PvdIndex pvd((out / "particles.pvd").string());
-  PvdIndex bond_pvd((out / "bonds.pvd").string());
-  XdmfIndex xmf((out / "particles.xmf").string());
-  const bool vtu = has_format(sc, "vtu"), hdf5 = has_format(sc, "hdf5");
-  Vec period = Vec::Zero();
-  for (int a = 0; a < sc.dim; ++a)
-    if (sc.domain.periodic(a)) period[a] = sc.domain.hi[a] - sc.domain.lo[a];
+// The run of one output folder, fresh (from == nullptr) or restarted: `sim` has been set up
+// (fresh run) or holds the checkpoint's particles (restart). Writing (frames, checkpoints,
+// thermo, log), scheduling (when frames and checkpoints are due) and reporting (log lines, the
+// final summary) are its methods; run() is the loop.
+class RunDriver {
+ public:
+  RunDriver(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulation& sim, const Checkpoint* from,
+            const std::string& from_path)
+      : sc_(sc), opt_(opt), out_(out), sim_(sim), st_(sim.state()), from_(from), from_path_(from_path),
+        resumed_(from != nullptr), pvd_((out / "particles.pvd").string()), bond_pvd_((out / "bonds.pvd").string()),
+        xmf_((out / "particles.xmf").string()), vtu_(has_format(sc, "vtu")), hdf5_(has_format(sc, "hdf5")),
+        governor_(omp_get_max_threads(), !opt.fixed_threads),
+        live_(opt.progress == 1 || (opt.progress < 0 && !opt.quiet && ::isatty(STDOUT_FILENO))),
+        progress_(sc, live_) {
+    for (int a = 0; a < sc.dim; ++a)
+      if (sc.domain.periodic(a)) period_[a] = sc.domain.hi[a] - sc.domain.lo[a];
+    const std::int64_t total_steps =
+        sc.time.steps >= 0 ? sc.time.steps : static_cast<std::int64_t>(sc.time.end_time / sc.time.dt + 0.5);
+    log_every_ = sc.output.log_every > 0 ? sc.output.log_every : std::max<std::int64_t>(1, total_steps / 20);
+    steps_at_start_ = resumed_ ? from->run.step : 0;
+  }
 
-  OutputProgress prog;
-  if (resumed) {
-    prog = from->output;
-    remove_frames_from(out, prog.frames);
+  int run() {
+    open_outputs();
+    log_start();
+    SignalGuard signals;
+    try {
+      if (resumed_) {
+        sim_.resume(from_->run);
+      } else {
+        thermo_->row(sim_.diagnostics());
+        write_frame(st_.p, st_.time);
+      }
+      progress_.begin(st_);
+      lost_ = sim_.lost_particles();
+      while (!sim_.finished()) {
+        sim_.step();
+        report_changes();
+        if (st_.step % sc_.output.thermo_every == 0) thermo_->row(sim_.diagnostics());
+        if (frame_due()) {
+          // A frame is written only from a state that passed the health check: no NaN on disk.
+          if (sc_.numerics.check_every > 1 && st_.step % sc_.numerics.check_every != 0) sim_.check_health();
+          write_frame(st_.p, st_.time);
+          prog_.last_frame_step = st_.step;
+        }
+        report_step();
+        const int sig = g_signal;
+        if (sig != 0) g_signal = 0;
+        const std::string why = checkpoint_due(sig);
+        if (!why.empty() && !sim_.finished()) {
+          progress_.clear();
+          checkpoint(why);
+        }
+        if (sig == SIGTERM || sig == SIGINT) return stop(sig, why);
+      }
+      progress_.clear();
+      if (prog_.last_frame_step != st_.step) {
+        write_frame(st_.p, st_.time);
+        prog_.last_frame_step = st_.step;
+      }
+      if (st_.step % sc_.output.thermo_every != 0) thermo_->row(sim_.diagnostics());
+      if (sc_.output.checkpoint_at_end) checkpoint("end of run");
+    } catch (const NumericalFailure& ex) {
+      return failed(ex);
+    } catch (const IoError& ex) {
+      write_error(ex);
+      throw;
+    }
+    report_summary();
+    write_atomically(out_ / "status", "finished\n");
+    return kExitOk;
+  }
+
+ private:
+  // ---- writing ------------------------------------------------------------------------------
+  // The folder, the resolved scene, the status, log.txt and thermo.csv; on a restart the frame
+  // indexes are restored to the checkpoint's frames and later frames removed.
+  void open_outputs() {
+    if (resumed_) remove_temporaries(out_);
+    fs::create_directories(out_ / "frames");
+    write_atomically(out_ / "scene.resolved.yaml", "# " + sc_.path +
+                                                       " with every default filled in and every --set applied\n# " +
+                                                       build_info().line() + "\n" + yaml_text(sc_.resolved) + "\n");
+    write_atomically(out_ / "status", "running\n");
+    if (resumed_) truncate_thermo(out_ / "thermo.csv", from_->run.step);
+    log_.emplace(out_ / "log.txt", opt_.quiet, resumed_);
+    thermo_.emplace(out_ / "thermo.csv", resumed_);
+    if (!resumed_) {
+      prog_.next_frame_time = sc_.output.every_time > 0 ? sc_.output.every_time : 0.0;
+      prog_.next_checkpoint_time = sc_.output.checkpoint_every_time;
+      return;
+    }
+    prog_ = from_->output;
+    remove_frames_from(out_, prog_.frames);
     std::vector<std::pair<double, std::string>> frames, bonds;
-    for (std::int64_t k = 0; k < prog.frames; ++k) {
-      const double t = prog.frame_times[static_cast<std::size_t>(k)];
+    for (std::int64_t k = 0; k < prog_.frames; ++k) {
+      const double t = prog_.frame_times[static_cast<std::size_t>(k)];
       frames.emplace_back(t, frame_file(k, "particles", "vtu"));
       bonds.emplace_back(t, frame_file(k, "bonds", "vtu"));
     }
-    if (vtu) pvd.assign(frames);
-    if (vtu && sc.output.bonds_as_lines) bond_pvd.assign(bonds);
-    if (hdf5) xmf.restore(out.string(), prog.frame_times, [&](std::int64_t k) { return frame_file(k, "particles", "h5"); });
-  } else {
-    prog.next_frame_time = sc.output.every_time > 0 ? sc.output.every_time : 0.0;
-    prog.next_checkpoint_time = sc.output.checkpoint_every_time;
+    if (vtu_) pvd_.assign(frames);
+    if (vtu_ && sc_.output.bonds_as_lines) bond_pvd_.assign(bonds);
+    if (hdf5_)
+      xmf_.restore(out_.string(), prog_.frame_times, [&](std::int64_t k) { return frame_file(k, "particles", "h5"); });
   }
 
-  const auto wall_start = Clock::now();
-  auto last_checkpoint_wall = wall_start;
-  ThreadGovernor governor(omp_get_max_threads(), !opt.fixed_threads);
-  const std::int64_t steps_at_start = resumed ? from->run.step : 0;
-  log.line(fmt::format("rheo: {} | {}D, {} particles, {} thread(s){}", sc.path, sc.dim, st.p.n_local,
-                       governor.max_threads(),
-                       governor.max_threads() > 1 && !opt.fixed_threads ? " (fewer while the cores are shared)" : ""));
-  log.line(fmt::format("kernel {}, h = {}; effects: {}", kernel_name(sc), sc.support_radius, effect_list(sc)));
-  log.line(build_info().line());
-  if (resumed)
-    log.line(fmt::format("restart: from {} (step {}, t = {:.9g}, {} frames so far)", from_path, from->run.step,
-                         from->run.time, prog.frames));
-
-  // Frames written since the last checkpoint: a checkpoint counts them as written, so they are
-  // put on disk (fsync) before it is, and a power cut cannot leave it pointing at lost frames.
-  std::vector<fs::path> unsynced;
-  auto write_frame = [&](const Particles& p, double t) {
-    const std::int64_t k = prog.frames;
-    if (vtu) {
-      const fs::path f = out / frame_file(k, "particles", "vtu");
-      write_vtu(f.string(), p, sc.output.fields, t, &sc.materials);
-      unsynced.push_back(f);
-      if (sc.output.bonds_as_lines) {
-        const fs::path b = out / frame_file(k, "bonds", "vtu");
-        write_bonds_vtu(b.string(), p, t, period);
-        unsynced.push_back(b);
+  void write_frame(const Particles& p, double t) {
+    const std::int64_t k = prog_.frames;
+    if (vtu_) {
+      const fs::path f = out_ / frame_file(k, "particles", "vtu");
+      write_vtu(f.string(), p, sc_.output.fields, t, &sc_.materials);
+      unsynced_.push_back(f);
+      if (sc_.output.bonds_as_lines) {
+        const fs::path b = out_ / frame_file(k, "bonds", "vtu");
+        write_bonds_vtu(b.string(), p, t, period_);
+        unsynced_.push_back(b);
       }
     }
-    if (hdf5) {
-      const fs::path f = out / frame_file(k, "particles", "h5");
-      write_h5_frame(f.string(), p, sc.output.fields, t, &sc.materials);
-      unsynced.push_back(f);
+    if (hdf5_) {
+      const fs::path f = out_ / frame_file(k, "particles", "h5");
+      write_h5_frame(f.string(), p, sc_.output.fields, t, &sc_.materials);
+      unsynced_.push_back(f);
     }
-    ++prog.frames;
-    prog.frame_times.push_back(t);
-    if (vtu) pvd.add(t, frame_file(k, "particles", "vtu"));
-    if (vtu && sc.output.bonds_as_lines) bond_pvd.add(t, frame_file(k, "bonds", "vtu"));
-    if (hdf5) xmf.add(out.string(), t, frame_file(k, "particles", "h5"));
-  };
+    ++prog_.frames;
+    prog_.frame_times.push_back(t);
+    if (vtu_) pvd_.add(t, frame_file(k, "particles", "vtu"));
+    if (vtu_ && sc_.output.bonds_as_lines) bond_pvd_.add(t, frame_file(k, "bonds", "vtu"));
+    if (hdf5_) xmf_.add(out_.string(), t, frame_file(k, "particles", "h5"));
+  }
 
-  auto write_checkpoint_of = [&](const Particles& p, RunState rs, const std::string& why) {
+  // The frames written since the last checkpoint count as written in this one, so they (and
+  // thermo.csv) are put on disk first: a power cut cannot leave it pointing at lost frames.
+  void write_checkpoint_of(const Particles& p, RunState rs, const std::string& why) {
     Checkpoint c;
     c.run = std::move(rs);
-    ++prog.checkpoints;
-    c.output = prog;
-    c.scene = yaml_text(sc.resolved);
-    c.scene_path = sc.path;
-    c.threads = governor.max_threads();
-    fs::create_directories(out / "checkpoints");
-    const fs::path path = out / "checkpoints" / fmt::format("checkpoint_{:012d}.h5", c.run.step);
-    for (const auto& f : unsynced) sync_path(f);
-    if (!unsynced.empty()) sync_path(out / "frames");
-    unsynced.clear();
-    thermo.sync();
+    ++prog_.checkpoints;
+    c.output = prog_;
+    c.scene = yaml_text(sc_.resolved);
+    c.scene_path = sc_.path;
+    c.threads = governor_.max_threads();
+    fs::create_directories(out_ / "checkpoints");
+    const fs::path path = out_ / "checkpoints" / fmt::format("checkpoint_{:012d}.h5", c.run.step);
+    for (const auto& f : unsynced_) sync_path(f);
+    if (!unsynced_.empty()) sync_path(out_ / "frames");
+    unsynced_.clear();
+    thermo_->sync();
     write_checkpoint(path.string(), p, c);
-    auto all = list_checkpoints(out.string());
-    for (std::size_t k = 0; k + static_cast<std::size_t>(sc.output.checkpoint_keep) < all.size(); ++k) fs::remove(all[k]);
-    log.line(fmt::format("checkpoint {} (step {}, t = {:.9g}; {})", path.string(), c.run.step, c.run.time, why));
-    last_checkpoint_wall = Clock::now();
-  };
-  auto checkpoint = [&](const std::string& why) { write_checkpoint_of(st.p, sim.run_state(), why); };
+    auto all = list_checkpoints(out_.string());
+    for (std::size_t k = 0; k + static_cast<std::size_t>(sc_.output.checkpoint_keep) < all.size(); ++k)
+      fs::remove(all[k]);
+    log_->line(fmt::format("checkpoint {} (step {}, t = {:.9g}; {})", path.string(), c.run.step, c.run.time, why));
+    last_checkpoint_wall_ = Clock::now();
+  }
+  void checkpoint(const std::string& why) { write_checkpoint_of(st_.p, sim_.run_state(), why); }
 
-  const std::int64_t total_steps = sc.time.steps >= 0 ? sc.time.steps
-                                                      : static_cast<std::int64_t>(sc.time.end_time / sc.time.dt + 0.5);
-  const std::int64_t log_every = sc.output.log_every > 0 ? sc.output.log_every
-                                                         : std::max<std::int64_t>(1, total_steps / 20);
-  const bool live = opt.progress == 1 || (opt.progress < 0 && !opt.quiet && ::isatty(STDOUT_FILENO));
-  Progress progress(sc, live);
-  SignalGuard signals;
-  try {
-    if (resumed) {
-      sim.resume(from->run);
-    } else {
-      thermo.row(sim.diagnostics());
-      write_frame(st.p, st.time);
-    }
-    progress.begin(st);
-    std::size_t lost = sim.lost_particles();
-    while (!sim.finished()) {
-      sim.step();
-      if (const std::string change = governor.after_step(); !change.empty()) {
-        progress.clear();
-        log.line(fmt::format("step {}: {}", st.step, change));
-      }
-      if (sim.lost_particles() != lost) {
-        progress.clear();
-        log.line(fmt::format("step {}: {} particle(s) left the domain and were removed (numerics.lost: remove); "
-                             "{} removed so far", st.step, sim.lost_particles() - lost, sim.lost_particles()));
-        lost = sim.lost_particles();
-      }
-      if (st.step % sc.output.thermo_every == 0) thermo.row(sim.diagnostics());
-      bool frame_due = false;
-      if (sc.output.every_steps > 0) {
-        frame_due = st.step % sc.output.every_steps == 0;
-      } else if (st.time >= prog.next_frame_time - 1e-9 * st.dt) {
-        frame_due = true;
-        while (prog.next_frame_time <= st.time + 1e-9 * st.dt) prog.next_frame_time += sc.output.every_time;
-      }
-      if (frame_due) {
-        // A frame is written only from a state that passed the health check: no NaN on disk.
-        if (sc.numerics.check_every > 1 && st.step % sc.numerics.check_every != 0) sim.check_health();
-        write_frame(st.p, st.time);
-        prog.last_frame_step = st.step;
-      }
-      const double el = seconds_since(wall_start);
-      const double rate = static_cast<double>(st.step - steps_at_start) / std::max(el, 1e-9);
-      if (st.step % log_every == 0) {
-        progress.clear();
-        const auto d = sim.diagnostics();
-        log.line(fmt::format("step {:>8}  t = {:<12.6g} dt = {:<10.4g} ({})  KE = {:<12.6g} {}", st.step, st.time,
-                             st.dt, sim.active_bound(), d[4].second, progress.summary(st, rate)));
-        if (opt.verbose) {
-          std::string all;
-          for (const auto& [name, value] : d) all += fmt::format(" {}={:.6g}", name, value);
-          log.line("  " + all);
-        }
-      }
-      progress.tick(st, rate);
-
-      bool due = false;
-      std::string why;
-      if (sc.output.checkpoint_every_time > 0 && st.time >= prog.next_checkpoint_time - 1e-9 * st.dt) {
-        due = true;
-        why = "every_time";
-        while (prog.next_checkpoint_time <= st.time + 1e-9 * st.dt) prog.next_checkpoint_time += sc.output.checkpoint_every_time;
-      }
-      if (sc.output.checkpoint_every_wall > 0 && seconds_since(last_checkpoint_wall) >= sc.output.checkpoint_every_wall) {
-        due = true;
-        why = "every_wall";
-      }
-      const int sig = g_signal;
-      if (sig != 0) {
-        g_signal = 0;
-        due = true;
-        why = signal_name(sig);
-      }
-      if (due && !sim.finished()) {
-        progress.clear();
-        checkpoint(why);
-      }
-      if (sig == SIGTERM || sig == SIGINT) {
-        progress.clear();
-        if (sim.finished()) checkpoint(why);
-        log.line(fmt::format("stopped by {} at step {}; continue with: rheo run --restart {}", signal_name(sig), st.step,
-                             out.string()));
-        write_atomically(out / "status", "interrupted\n");
-        return kExitOther;
-      }
-    }
-    progress.clear();
-    if (prog.last_frame_step != st.step) {
-      write_frame(st.p, st.time);
-      prog.last_frame_step = st.step;
-    }
-    if (st.step % sc.output.thermo_every != 0) thermo.row(sim.diagnostics());
-    if (sc.output.checkpoint_at_end) checkpoint("end of run");
-  } catch (const NumericalFailure& ex) {
-    progress.clear();
-    log.line(fmt::format("error: numerical failure at {}", ex.what()));
-    const std::string file = "frames/last_good.vtu";
-    write_vtu((out / file).string(), sim.last_good(), sc.output.fields, sim.last_good_time(), &sc.materials);
-    RunState rs = sim.run_state();
-    rs.step = sim.last_good_step();
-    rs.time = sim.last_good_time();
-    rs.x_at_build.clear();  // neighbours are rebuilt on restart
-    write_checkpoint_of(sim.last_good(), rs, "last good state");
-    log.line(fmt::format("the last good state (step {}, t = {}) is in {} and in checkpoints/", sim.last_good_step(),
-                         sim.last_good_time(), (out / file).string()));
-    write_atomically(out / "status", "failed\n");
-    return kExitNumerical;
-  } catch (const IoError& ex) {
-    // Best effort: on a full disk these fail too, and the error that stopped the run is the one
-    // main() reports. The last complete checkpoint is untouched (a checkpoint is renamed into
-    // place only once whole), so `rheo run --restart` continues from it once there is space.
-    progress.clear();
-    try {
-      log.line(fmt::format("error: {}; continue from the last checkpoint with: rheo run --restart {}", ex.what(),
-                           out.string()));
-    } catch (const IoError&) {
-    }
-    try {
-      write_atomically(out / "status", "error\n");
-    } catch (const IoError&) {
-    }
-    throw;
+  // ---- scheduling ---------------------------------------------------------------------------
+  bool frame_due() {
+    if (sc_.output.every_steps > 0) return st_.step % sc_.output.every_steps == 0;
+    if (st_.time < prog_.next_frame_time - 1e-9 * st_.dt) return false;
+    while (prog_.next_frame_time <= st_.time + 1e-9 * st_.dt) prog_.next_frame_time += sc_.output.every_time;
+    return true;
   }
 
-  const double elapsed = seconds_since(wall_start);
-  log.line("");
-  log.line(fmt::format("{:<24} {:>10} {:>7}", "stage", "seconds", "share"));
-  const double staged = sim.timers().total();
-  for (const auto& [name, sec] : sim.timers().entries())
-    log.line(fmt::format("{:<24} {:>10.3f} {:>6.1f}%", name, sec, 100.0 * sec / std::max(staged, 1e-12)));
-  log.line(fmt::format("{:<24} {:>10.3f}", "total (wall)", elapsed));
-  const double ps = static_cast<double>(st.step - steps_at_start) * static_cast<double>(st.p.n_local);
-  log.line(fmt::format("{} steps, {} particle-steps, {:.3f} M particle-steps/s, {} frames in {}", st.step,
-                       sim.particle_steps(), ps / std::max(elapsed, 1e-12) / 1e6, prog.frames,
-                       vtu ? pvd.path() : xmf.path()));
-  if (sim.uses_neighbors() && st.step > steps_at_start)
-    log.line(fmt::format("{:.3f} M pair interactions/s ({:.1f} neighbours per particle)",
-                         sim.pair_steps() / std::max(elapsed, 1e-12) / 1e6, sim.pair_steps() / std::max(ps, 1.0)));
-  if (sim.uses_neighbors() && st.step > 0)
-    log.line(fmt::format("neighbour lists built {} times in {} steps (a build every {:.1f} steps)",
-                         sim.neighbor_builds(), st.step, static_cast<double>(st.step) / std::max(sim.neighbor_builds(), 1)));
-  const double peak = peak_memory_mb();
-  log.line(fmt::format("peak memory {:.1f} MB ({:.0f} B per particle)", peak,
-                       peak * 1e6 / std::max<double>(1.0, static_cast<double>(st.p.n_local))));
-  write_atomically(out / "status", "finished\n");
-  return kExitOk;
+  // Why a checkpoint is due after this step ("" when none): simulated time, wall time, or a
+  // signal received (`sig`).
+  std::string checkpoint_due(int sig) {
+    std::string why;
+    if (sc_.output.checkpoint_every_time > 0 && st_.time >= prog_.next_checkpoint_time - 1e-9 * st_.dt) {
+      why = "every_time";
+      while (prog_.next_checkpoint_time <= st_.time + 1e-9 * st_.dt)
+        prog_.next_checkpoint_time += sc_.output.checkpoint_every_time;
+    }
+    if (sc_.output.checkpoint_every_wall > 0 && seconds_since(last_checkpoint_wall_) >= sc_.output.checkpoint_every_wall)
+      why = "every_wall";
+    if (sig != 0) why = signal_name(sig);
+    return why;
+  }
+
+  // ---- reporting ----------------------------------------------------------------------------
+  void log_start() {
+    log_->line(fmt::format("rheo: {} | {}D, {} particles, {} thread(s){}", sc_.path, sc_.dim, st_.p.n_local,
+                           governor_.max_threads(),
+                           governor_.max_threads() > 1 && !opt_.fixed_threads ? " (fewer while the cores are shared)" : ""));
+    log_->line(fmt::format("kernel {}, h = {}; effects: {}", kernel_name(sc_), sc_.support_radius, effect_list(sc_)));
+    log_->line(build_info().line());
+    if (resumed_)
+      log_->line(fmt::format("restart: from {} (step {}, t = {:.9g}, {} frames so far)", from_path_, from_->run.step,
+                             from_->run.time, prog_.frames));
+  }
+
+  // A changed thread count, particles removed at an open face.
+  void report_changes() {
+    if (const std::string change = governor_.after_step(); !change.empty()) {
+      progress_.clear();
+      log_->line(fmt::format("step {}: {}", st_.step, change));
+    }
+    if (sim_.lost_particles() != lost_) {
+      progress_.clear();
+      log_->line(fmt::format("step {}: {} particle(s) left the domain and were removed (numerics.lost: remove); "
+                             "{} removed so far",
+                             st_.step, sim_.lost_particles() - lost_, sim_.lost_particles()));
+      lost_ = sim_.lost_particles();
+    }
+  }
+
+  // The progress line every log_every steps, and the live line on a terminal.
+  void report_step() {
+    const double rate = static_cast<double>(st_.step - steps_at_start_) / std::max(seconds_since(wall_start_), 1e-9);
+    if (st_.step % log_every_ == 0) {
+      progress_.clear();
+      const auto d = sim_.diagnostics();
+      double ke = 0.0;
+      for (const auto& [name, value] : d)
+        if (name == "kinetic_energy") ke = value;
+      log_->line(fmt::format("step {:>8}  t = {:<12.6g} dt = {:<10.4g} ({})  KE = {:<12.6g} {}", st_.step, st_.time,
+                             st_.dt, sim_.active_bound(), ke, progress_.summary(st_, rate)));
+      if (opt_.verbose) {
+        std::string all;
+        for (const auto& [name, value] : d) all += fmt::format(" {}={:.6g}", name, value);
+        log_->line("  " + all);
+      }
+    }
+    progress_.tick(st_, rate);
+  }
+
+  int stop(int sig, const std::string& why) {
+    progress_.clear();
+    if (sim_.finished()) checkpoint(why);
+    log_->line(fmt::format("stopped by {} at step {}; continue with: rheo run --restart {}", signal_name(sig), st_.step,
+                           out_.string()));
+    write_atomically(out_ / "status", "interrupted\n");
+    return kExitOther;
+  }
+
+  // The last good state goes to a frame and a checkpoint, to look at or continue from.
+  int failed(const NumericalFailure& ex) {
+    progress_.clear();
+    log_->line(fmt::format("error: numerical failure at {}", ex.what()));
+    const std::string file = "frames/last_good.vtu";
+    write_vtu((out_ / file).string(), sim_.last_good(), sc_.output.fields, sim_.last_good_time(), &sc_.materials);
+    RunState rs = sim_.run_state();
+    rs.step = sim_.last_good_step();
+    rs.time = sim_.last_good_time();
+    rs.x_at_build.clear();  // neighbours are rebuilt on restart
+    write_checkpoint_of(sim_.last_good(), rs, "last good state");
+    log_->line(fmt::format("the last good state (step {}, t = {}) is in {} and in checkpoints/", sim_.last_good_step(),
+                           sim_.last_good_time(), (out_ / file).string()));
+    write_atomically(out_ / "status", "failed\n");
+    return kExitNumerical;
+  }
+
+  // Best effort: on a full disk these fail too, and the error that stopped the run is the one
+  // main() reports. The last complete checkpoint is untouched (a checkpoint is renamed into
+  // place only once whole), so `rheo run --restart` continues from it once there is space.
+  void write_error(const IoError& ex) {
+    progress_.clear();
+    try {
+      log_->line(fmt::format("error: {}; continue from the last checkpoint with: rheo run --restart {}", ex.what(),
+                             out_.string()));
+    } catch (const IoError&) {
+    }
+    try {
+      write_atomically(out_ / "status", "error\n");
+    } catch (const IoError&) {
+    }
+  }
+
+  // The stage timing table and the run's rates and memory.
+  void report_summary() {
+    const double elapsed = seconds_since(wall_start_);
+    log_->line("");
+    log_->line(fmt::format("{:<24} {:>10} {:>7}", "stage", "seconds", "share"));
+    const double staged = sim_.timers().total();
+    for (const auto& [name, sec] : sim_.timers().entries())
+      log_->line(fmt::format("{:<24} {:>10.3f} {:>6.1f}%", name, sec, 100.0 * sec / std::max(staged, 1e-12)));
+    log_->line(fmt::format("{:<24} {:>10.3f}", "total (wall)", elapsed));
+    const double ps = static_cast<double>(st_.step - steps_at_start_) * static_cast<double>(st_.p.n_local);
+    log_->line(fmt::format("{} steps, {} particle-steps, {:.3f} M particle-steps/s, {} frames in {}", st_.step,
+                           sim_.particle_steps(), ps / std::max(elapsed, 1e-12) / 1e6, prog_.frames,
+                           vtu_ ? pvd_.path() : xmf_.path()));
+    if (sim_.uses_neighbors() && st_.step > steps_at_start_)
+      log_->line(fmt::format("{:.3f} M pair interactions/s ({:.1f} neighbours per particle)",
+                             sim_.pair_steps() / std::max(elapsed, 1e-12) / 1e6, sim_.pair_steps() / std::max(ps, 1.0)));
+    if (sim_.uses_neighbors() && st_.step > 0)
+      log_->line(fmt::format("neighbour lists built {} times in {} steps (a build every {:.1f} steps)",
+                             sim_.neighbor_builds(), st_.step,
+                             static_cast<double>(st_.step) / std::max(sim_.neighbor_builds(), 1)));
+    const double peak = peak_memory_mb();
+    log_->line(fmt::format("peak memory {:.1f} MB ({:.0f} B per particle)", peak,
+                           peak * 1e6 / std::max<double>(1.0, static_cast<double>(st_.p.n_local))));
+  }
+
+  const Scene& sc_;
+  const RunOptions& opt_;
+  const fs::path out_;
+  Simulation& sim_;
+  State& st_;
+  const Checkpoint* from_;
+  const std::string from_path_;
+  const bool resumed_;
+  std::optional<Log> log_;
+  std::optional<Thermo> thermo_;
+  PvdIndex pvd_, bond_pvd_;
+  XdmfIndex xmf_;
+  const bool vtu_, hdf5_;
+  Vec period_ = Vec::Zero();  // periodic lengths, for bonds drawn across a periodic face
+  OutputProgress prog_;
+  std::vector<fs::path> unsynced_;  // frames written since the last checkpoint
+  const Clock::time_point wall_start_ = Clock::now();
+  Clock::time_point last_checkpoint_wall_ = wall_start_;
+  ThreadGovernor governor_;
+  std::int64_t steps_at_start_ = 0, log_every_ = 1;
+  bool live_;
+  Progress progress_;
+  std::size_t lost_ = 0;
+};
+
+int drive(const Scene& sc, const RunOptions& opt, const fs::path& out, Simulation& sim, const Checkpoint* from,
+          const std::string& from_path) {
+  return RunDriver(sc, opt, out, sim, from, from_path).run();
 }
 
 }  // namespace
