@@ -226,16 +226,17 @@ SweepSpec read_sweep_file(const std::string& path) {
   return s;
 }
 
-int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
-  // Expand the cartesian product, the last key varying fastest.
+namespace {
+// The cases of the cartesian product, the last key varying fastest, each with its resolved
+// scene; every case's scene errors are reported together.
+std::vector<Case> expand_cases(const SweepSpec& spec, const fs::path& out, std::vector<std::string>& resolved) {
   std::size_t total = 1;
   for (const auto& p : spec.parameters) total *= p.second.size();
   if (spec.parameters.empty() || total == 0) throw InputError("error: sweep: nothing to sweep (give --sweep key=v1,v2,...)\n");
-  const fs::path out(o.outdir);
   std::vector<Case> cases(total);
   const int width = total > 1000 ? 4 : 3;
   std::vector<std::string> problems;
-  std::vector<std::string> resolved(total);
+  resolved.assign(total, "");
   for (std::size_t k = 0; k < total; ++k) {
     Case& c = cases[k];
     c.name = fmt::format("case_{:0{}d}", k, width);
@@ -262,8 +263,12 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
     for (const auto& p : problems) all += p;
     throw InputError(all);
   }
-  // Case folders: a folder that holds another case's scene is not reused.
-  for (std::size_t k = 0; k < total; ++k) {
+  return cases;
+}
+
+// Case folders with their scene.yaml; a folder that holds another case's scene is not reused.
+void prepare_case_folders(const std::vector<Case>& cases, const std::vector<std::string>& resolved) {
+  for (std::size_t k = 0; k < cases.size(); ++k) {
     const fs::path scene = cases[k].dir / "scene.yaml";
     if (fs::exists(scene)) {
       std::ifstream f(scene);
@@ -273,7 +278,7 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
         throw InputError(scene.string() + ": error: holds a different case of another sweep; choose another -o\n");
     }
   }
-  for (std::size_t k = 0; k < total; ++k) {
+  for (std::size_t k = 0; k < cases.size(); ++k) {
     fs::create_directories(cases[k].dir);
     const fs::path scene = cases[k].dir / "scene.yaml";
     if (!fs::exists(scene)) {
@@ -281,60 +286,56 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
       f << resolved[k];
     }
   }
+}
 
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = std::max(1, o.jobs);
-  const int threads = o.threads > 0 ? o.threads : std::max(1, static_cast<int>(cores) / jobs);
-
-  if (!o.emit.empty()) {
-    const fs::path abs = fs::absolute(out);
-    if (o.emit == "parallel") {
-      std::ofstream f(out / "jobs.txt");
-      for (const Case& c : cases) {
-        Case a = c;
-        a.dir = abs / c.name;
-        std::string line;
-        for (const auto& arg : case_command(o, a, threads)) line += (line.empty() ? "" : " ") + shell_quote(arg);
-        f << line << "\n";
-      }
-      std::cout << fmt::format("wrote {} ({} cases); run them with: parallel --jobs {} < {}\n",
-                               (out / "jobs.txt").string(), total, jobs, (out / "jobs.txt").string());
-    } else {
-      std::ofstream f(out / "slurm.sh");
-      f << "#!/bin/bash\n"
-        << "# A Slurm job array over the cases of this sweep: sbatch " << (abs / "slurm.sh").string() << "\n"
-        << "#SBATCH --job-name=rheo-sweep\n"
-        << fmt::format("#SBATCH --array=0-{}\n", total - 1)
-        << "#SBATCH --ntasks=1\n"
-        << fmt::format("#SBATCH --cpus-per-task={}\n", threads)
-        << "#SBATCH --output=" << (abs / "slurm-%A_%a.out").string() << "\n"
-        << "set -euo pipefail\n"
-        << "cases=(";
-      for (const Case& c : cases) f << " " << c.name;
-      f << " )\n"
-        << "case_dir=" << shell_quote(abs.string()) << "/${cases[$SLURM_ARRAY_TASK_ID]}\n"
-        << "threads=${SLURM_CPUS_PER_TASK:-" << threads << "}\n"
-        << "case \"$(cat \"$case_dir/status\" 2>/dev/null)\" in interrupted|error)\n"
-        << "  exec " << shell_quote(o.program) << " run --restart \"$case_dir\" -q --threads \"$threads\" ;;\n"
-        << "esac\n"
-        << "exec " << shell_quote(o.program) << " run \"$case_dir/scene.yaml\" -o \"$case_dir\" --force -q --threads \"$threads\"\n";
-      f.close();
-      fs::permissions(out / "slurm.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
-                      fs::perm_options::add);
-      std::cout << fmt::format("wrote {} (array 0-{}); submit it with: sbatch {}\n", (out / "slurm.sh").string(),
-                               total - 1, (out / "slurm.sh").string());
+// A job list instead of running: one command line per case for GNU parallel, or a Slurm array.
+void emit_jobs(const SweepOptions& o, const fs::path& out, const std::vector<Case>& cases, int jobs, int threads) {
+  const fs::path abs = fs::absolute(out);
+  const std::size_t total = cases.size();
+  if (o.emit == "parallel") {
+    std::ofstream f(out / "jobs.txt");
+    for (const Case& c : cases) {
+      Case a = c;
+      a.dir = abs / c.name;
+      std::string line;
+      for (const auto& arg : case_command(o, a, threads)) line += (line.empty() ? "" : " ") + shell_quote(arg);
+      f << line << "\n";
     }
-    write_summary(spec, out, cases);
-    return 0;
+    std::cout << fmt::format("wrote {} ({} cases); run them with: parallel --jobs {} < {}\n",
+                             (out / "jobs.txt").string(), total, jobs, (out / "jobs.txt").string());
+    return;
   }
-  if (o.summary_only) {
-    write_summary(spec, out, cases);
-    return 0;
-  }
+  std::ofstream f(out / "slurm.sh");
+  f << "#!/bin/bash\n"
+    << "# A Slurm job array over the cases of this sweep: sbatch " << (abs / "slurm.sh").string() << "\n"
+    << "#SBATCH --job-name=rheo-sweep\n"
+    << fmt::format("#SBATCH --array=0-{}\n", total - 1)
+    << "#SBATCH --ntasks=1\n"
+    << fmt::format("#SBATCH --cpus-per-task={}\n", threads)
+    << "#SBATCH --output=" << (abs / "slurm-%A_%a.out").string() << "\n"
+    << "set -euo pipefail\n"
+    << "cases=(";
+  for (const Case& c : cases) f << " " << c.name;
+  f << " )\n"
+    << "case_dir=" << shell_quote(abs.string()) << "/${cases[$SLURM_ARRAY_TASK_ID]}\n"
+    << "threads=${SLURM_CPUS_PER_TASK:-" << threads << "}\n"
+    << "case \"$(cat \"$case_dir/status\" 2>/dev/null)\" in interrupted|error)\n"
+    << "  exec " << shell_quote(o.program) << " run --restart \"$case_dir\" -q --threads \"$threads\" ;;\n"
+    << "esac\n"
+    << "exec " << shell_quote(o.program) << " run \"$case_dir/scene.yaml\" -o \"$case_dir\" --force -q --threads \"$threads\"\n";
+  f.close();
+  fs::permissions(out / "slurm.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add);
+  std::cout << fmt::format("wrote {} (array 0-{}); submit it with: sbatch {}\n", (out / "slurm.sh").string(), total - 1,
+                           (out / "slurm.sh").string());
+}
 
-  // Run locally, at most `jobs` at once; finished and failed cases are skipped.
+// Runs the cases here, at most `jobs` at once; finished and failed cases are skipped. Returns
+// how many cases are finished.
+std::size_t run_cases(const SweepSpec& spec, const SweepOptions& o, const fs::path& out, std::vector<Case>& cases,
+                      int jobs, int threads) {
   std::vector<std::size_t> todo;
-  for (std::size_t k = 0; k < total; ++k) {
+  for (std::size_t k = 0; k < cases.size(); ++k) {
     const std::string status = read_line(cases[k].dir / "status");
     if (status == "finished" || status == "failed") {
       std::cout << fmt::format("{} {}: skipped ({})\n", cases[k].name, describe_case(spec, cases[k]), status);
@@ -342,7 +343,8 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
     }
     todo.push_back(k);
   }
-  std::cout << fmt::format("sweep: {} cases, {} to run, {} job(s) x {} thread(s)\n", total, todo.size(), jobs, threads)
+  std::cout << fmt::format("sweep: {} cases, {} to run, {} job(s) x {} thread(s)\n", cases.size(), todo.size(), jobs,
+                           threads)
             << std::flush;
   std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
   std::size_t next = 0, done = 0;
@@ -371,9 +373,27 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
   write_summary(spec, out, cases);
   std::size_t finished = 0;
   for (const Case& c : cases) finished += read_line(c.dir / "status") == "finished";
-  std::cout << fmt::format("sweep: {} of {} cases finished; summary in {}\n", finished, total,
+  return finished;
+}
+}  // namespace
+
+int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
+  const fs::path out(o.outdir);
+  std::vector<std::string> resolved;
+  std::vector<Case> cases = expand_cases(spec, out, resolved);
+  prepare_case_folders(cases, resolved);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = std::max(1, o.jobs);
+  const int threads = o.threads > 0 ? o.threads : std::max(1, static_cast<int>(cores) / jobs);
+  if (!o.emit.empty()) emit_jobs(o, out, cases, jobs, threads);
+  if (!o.emit.empty() || o.summary_only) {
+    write_summary(spec, out, cases);
+    return 0;
+  }
+  const std::size_t finished = run_cases(spec, o, out, cases, jobs, threads);
+  std::cout << fmt::format("sweep: {} of {} cases finished; summary in {}\n", finished, cases.size(),
                            (out / "summary.csv").string());
-  return finished == total ? 0 : 1;
+  return finished == cases.size() ? 0 : 1;
 }
 
 }  // namespace rheo
