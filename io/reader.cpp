@@ -314,4 +314,12 @@ void MapReader::finish(const std::vector<std::string>& extra_known) {
   }
 }
 
+std::string yaml_text(const YAML::Node& n, bool flow) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  if (flow) e << YAML::Flow;
+  e << n;
+  return e.c_str();
+}
+
 }  // namespace rheo

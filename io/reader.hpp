@@ -80,6 +80,9 @@ class MapReader {
 };
 
 std::string describe(const YAML::Node& n);  // "a list", "'abc'", ... for messages
+// YAML text of a node with doubles to 17 digits (they read back as the same numbers): block
+// style (resolved scenes, checkpoints), or flow style on one line.
+std::string yaml_text(const YAML::Node& n, bool flow = false);
 // The text itself when short, else its start and its length: messages stay one screen line.
 std::string excerpt(const std::string& text);
 

@@ -23,6 +23,7 @@
 #include "io/checkpoint.hpp"
 #include "io/fileio.hpp"
 #include "io/hdf5_output.hpp"
+#include "io/reader.hpp"
 #include "io/vtk_output.hpp"
 #include "io/setup.hpp"
 #include "solver/thread_governor.hpp"
@@ -255,13 +256,6 @@ std::string effect_list(const Scene& sc) {
 std::string kernel_name(const Scene& sc) {
   if (sc.rk_order >= 0) return "rk" + std::to_string(sc.rk_order) + " (quintic base)";
   return sc.kernel_base == KernelBase::quintic ? "quintic" : "wendland_c4";
-}
-
-std::string yaml_text(const YAML::Node& n) {
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << n;
-  return e.c_str();
 }
 
 bool has_format(const Scene& sc, const char* f) {

@@ -45,20 +45,6 @@ std::vector<std::string> split_sweep_values(const std::string& text) {
 
 namespace {
 
-std::string yaml_flow(const YAML::Node& n) {
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
-std::string yaml_block(const YAML::Node& n) {
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << n;
-  return e.c_str();
-}
-
 struct Case {
   std::string name;
   fs::path dir;
@@ -214,7 +200,7 @@ SweepSpec read_sweep_file(const std::string& path) {
       const std::string key = kv.first.Scalar();
       std::vector<std::string> values;
       if (kv.second.IsSequence() && kv.second.size() > 0) {
-        for (const auto& v : kv.second) values.push_back(v.IsScalar() ? v.Scalar() : yaml_flow(v));
+        for (const auto& v : kv.second) values.push_back(v.IsScalar() ? v.Scalar() : yaml_text(v, true));
       } else {
         errors.add(kv.second.Mark(), "parameters." + key, "expected a non-empty list of values, got " + describe(kv.second));
       }
@@ -253,7 +239,7 @@ std::vector<Case> expand_cases(const SweepSpec& spec, const fs::path& out, std::
     try {
       const Scene sc = load_scene(spec.scene, sets);
       resolved[k] = "# " + c.name + " of a sweep over " + spec.scene + ": " + describe_case(spec, c) + "\n" +
-                    yaml_block(sc.resolved) + "\n";
+                    yaml_text(sc.resolved) + "\n";
     } catch (const InputError& e) {
       problems.push_back("in " + c.name + " (" + describe_case(spec, c) + "):\n" + e.what());
     }

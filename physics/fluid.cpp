@@ -230,6 +230,8 @@ void FluidForces::force(State& st) {
   dispatch_dim(st.dim(), [&](auto d) { force<decltype(d)::value>(st); });
 }
 
+// long: one traversal sums every fluid pair term (pressure, viscosity, artificial viscosity, split
+// continuity, grad rho), with its bulk copy; split into functions it would traverse again.
 template <int D>
 void FluidForces::force(State& st) {
   using V = VecD<D>;

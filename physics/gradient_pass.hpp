@@ -103,6 +103,8 @@ struct DensityGradientScalars {
   }
 };
 
+// long: the gradient pass, its stored-factor bulk copy and its bulk copy share the per-particle
+// set-up and the hook; the copies are kept equal by tests/unit/test_fast_paths.cpp.
 template <int D, class Hook>
 void Gradients::compute(State& st, Hook& hook) const {
   using V = VecD<D>;

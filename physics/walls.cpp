@@ -16,6 +16,8 @@ bool same_law(const EquationOfState& a, const EquationOfState& b) {
 }
 }  // namespace
 
+// long: the wall pressure, ghost density and interface fraction of a solid particle come from
+// one traversal of its fluid neighbours.
 void Walls::pre_force(State& st) {
   Particles& p = st.p;
   const Kernel& k = st.kernel;

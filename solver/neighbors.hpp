@@ -173,6 +173,8 @@ void NeighborList::compact(const Particles& p, double support, F&& f) {
   else compact_dim<3>(p, support, f);
 }
 
+// long: the count, prefix and partition passes of the refilter share one particle's slice and
+// its kernel values; apart they would read the candidates twice more.
 template <int D, class F>
 void NeighborList::compact_dim(const Particles& p, double support, F& f) {
   constexpr bool values = !std::is_same_v<std::decay_t<F>, NoPairValues>;

@@ -69,6 +69,10 @@ add_test(NAME code.effect_docs
          COMMAND ${RHEO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/code/effect_docs.py $<TARGET_FILE:rheo>
                  ${PROJECT_SOURCE_DIR}/configs/README.md)
 set_tests_properties(code.effect_docs PROPERTIES LABELS unit)
+# No function over 80 lines in solver/, physics/ and io/ without a `// long:` reason above it.
+add_test(NAME code.function_lengths
+         COMMAND ${RHEO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/code/function_lengths.py ${PROJECT_SOURCE_DIR} --check)
+set_tests_properties(code.function_lengths PROPERTIES LABELS unit)
 
 # ParaView (pvbatch, unpacked privately by scripts/paraview.sh) renders a run's frames.
 add_test(NAME paraview.render_dam_break

@@ -5,8 +5,8 @@ usage: function_lengths.py REPO [--limit N] [--check]
 
 A function is a definition that starts at the beginning of a line (namespace scope, or a member
 defined inside its class at two spaces) and ends at its matching closing brace. Lists every one
-longer than the limit, longest first. A function may stay longer when the line before its
-definition holds `// long:` and the reason. With --check, exit 1 if any other is over the limit.
+longer than the limit, longest first. A function may stay longer when the comment line just
+above its definition (and its template line) has a line starting `// long:` with the reason. With --check, exit 1 if any other is over the limit.
 """
 import os
 import re
@@ -46,7 +46,14 @@ def functions(path):
             if depth <= 0:
                 end = e
                 break
-        reason = raw[k - 1].strip() if k > 0 else ""
+        b = k - 1
+        while b > 0 and raw[b].startswith("template"):
+            b -= 1
+        reason = ""
+        while b >= 0 and raw[b].strip().startswith("//"):
+            if raw[b].strip().startswith("// long:"):
+                reason = raw[b].strip()
+            b -= 1
         yield m.group(2), k + 1, end - k + 1, reason.startswith("// long:")
         k = end + 1
 
