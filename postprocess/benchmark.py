@@ -193,20 +193,34 @@ def section_stages(args, result):
 
 
 def section_reference(args, result):
+    """With --baseline OLD: the old binary runs each scene right after the new one, and each row
+    also gets the old median and new / old (the check that a change costs no speed)."""
     reps = 1 if args.quick else args.reps
     runs = {name: [] for name, *_ in REFERENCE}
+    base = {name: [] for name, *_ in REFERENCE}
     for r in range(reps):  # alternating scenes, so slow phases of the machine hit all of them
         for name, _, _, steps in REFERENCE:
             steps = steps // 10 if args.quick else steps
             res = run(args.rheo, quiet_output(load(name), steps), os.path.join(args.out, "reference", name), 1)
             runs[name].append(res)
+            if args.baseline:
+                base[name].append(run(args.baseline, quiet_output(load(name), steps),
+                                      os.path.join(args.out, "reference_baseline", name), 1))
     rows = []
     for name, label, ref, _ in REFERENCE:
         mps = [x["mps"] for x in runs[name]]
         med = statistics.median(mps)
-        rows.append({"scene": name, "label": label, "particles": runs[name][0]["particles"],
-                     "steps": runs[name][0]["steps"], "runs": mps, "median": med, "reference": ref,
-                     "ratio": med / ref, "neighbours": runs[name][0]["neighbours"]})
+        row = {"scene": name, "label": label, "particles": runs[name][0]["particles"],
+               "steps": runs[name][0]["steps"], "runs": mps, "median": med, "reference": ref,
+               "ratio": med / ref, "neighbours": runs[name][0]["neighbours"]}
+        if args.baseline:
+            old = [x["mps"] for x in base[name]]
+            row.update({"baseline_runs": old, "baseline_median": statistics.median(old),
+                        "vs_baseline": med / statistics.median(old)})
+            print("reference %s: new %s, old %s M particle-steps/s; median new / old %.3f" % (
+                name, ", ".join("%.3f" % x for x in mps), ", ".join("%.3f" % x for x in old), row["vs_baseline"]),
+                flush=True)
+        rows.append(row)
     result["reference"] = rows
 
 
@@ -416,6 +430,15 @@ def report(result, path):
                 r["label"], r["scene"], r["particles"], r["neighbours"], r["steps"],
                 ", ".join("%.3f" % x for x in r["runs"]), r["median"], r["reference"], r["ratio"]))
         md.append("")
+        if "vs_baseline" in result["reference"][0]:
+            md.append("Against the baseline binary (`--baseline`), run right after each run above:\n")
+            md.append("| scene | baseline M particle-steps/s (runs) | baseline median | new / baseline |")
+            md.append("|---|---|---|---|")
+            for r in result["reference"]:
+                md.append("| `%s.yaml` | %s | %.3f | **%.3f** |" % (
+                    r["scene"], ", ".join("%.3f" % x for x in r["baseline_runs"]), r["baseline_median"],
+                    r["vs_baseline"]))
+            md.append("")
     if "threads" in result:
         md.append("## Two threads against one\n")
         md.append("Scaled dam breaks (2D and 3D). Each round runs 1 and 2 threads back to back (the order alternating "
@@ -508,10 +531,13 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "benchmark"))
     ap.add_argument("--docs", default=os.path.join(ROOT, "docs", "performance.md"))
     ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--baseline", help="an older rheo to compare with in the reference section (same runs, alternating)")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", default="reference,threads,scale,pysph,stages")
     args = ap.parse_args()
     args.rheo = os.path.abspath(args.rheo)
+    if args.baseline:
+        args.baseline = os.path.abspath(args.baseline)
     os.makedirs(args.out, exist_ok=True)
     result = {"machine": machine()}
     sections = {"stages": section_stages, "reference": section_reference, "threads": section_threads,
