@@ -14,32 +14,13 @@
 # Usage: restart.sh RHEO CONFIGS WORKDIR
 set -uo pipefail
 rheo="$1"; configs="$2"; work="$3"
+source "$(cd "$(dirname "$0")" && pwd)/common.sh"
 # Two OpenMP threads that spin while they wait for each other take many times longer on cores
 # shared with other jobs (dam break, 300 steps, load 9 on 2 cores: 9.6 s spinning, 0.9 s
 # passive); the results do not depend on it.
 export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
 
-same() {  # same A B: every frame, thermo.csv and the index identical
-  local a="$1" b="$2" n=0
-  for f in "$a"/frames/*; do
-    cmp -s "$f" "$b/frames/$(basename "$f")" || fail "$(basename "$f") differs between $a and $b"
-    n=$((n + 1))
-  done
-  [ "$(ls "$a/frames" | wc -l)" = "$(ls "$b/frames" | wc -l)" ] || fail "frame counts differ: $a $b"
-  cmp -s "$a/thermo.csv" "$b/thermo.csv" || fail "thermo.csv differs between $a and $b"
-  cmp -s "$a/particles.pvd" "$b/particles.pvd" || fail "particles.pvd differs between $a and $b"
-  echo "  identical: $n frame files, thermo.csv ($(wc -l < "$a/thermo.csv") lines), particles.pvd"
-}
-
-state() { awk '{print $3}' "/proc/$1/stat" 2> /dev/null; }
-wait_stopped() {  # wait_stopped PID: until the run has stopped itself at its hook
-  while [ "$(state "$1")" != T ]; do
-    kill -0 "$1" 2> /dev/null || return 1
-    sleep 0.02
-  done
-}
 wait_log() {  # wait_log DIR PID REGEX: until DIR/log.txt has a line matching REGEX
   until grep -q "$3" "$1/log.txt" 2> /dev/null; do
     kill -0 "$2" 2> /dev/null || return 1

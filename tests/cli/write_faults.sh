@@ -17,11 +17,11 @@
 # Usage: write_faults.sh RHEO CONFIGS WORKDIR
 set -uo pipefail
 rheo="$1"; configs="$2"; work="$3"
+source "$(cd "$(dirname "$0")" && pwd)/common.sh"
 cleanup() { mountpoint -q "$work/disk" 2> /dev/null && umount "$work/disk"; }
 cleanup
 rm -rf "$work"; mkdir -p "$work/disk"; cd "$work"
 trap cleanup EXIT
-fail() { echo "FAIL: $*"; exit 1; }
 
 # WRITE_FAULTS_DISK=fsize forces the fallback (to test it where a mount would work).
 if [ "${WRITE_FAULTS_DISK:-}" != fsize ] && mount -t tmpfs -o size=16m rheo-write-faults disk 2> /dev/null; then
@@ -34,28 +34,6 @@ else
   echo "SKIP: neither a tmpfs mount nor prlimit is available"; exit 77
 fi
 
-# same A B: every frame, thermo.csv and the index identical, nothing else in frames/. HDF5
-# frames are only checked to exist: HDF5 stamps each dataset with its creation time.
-same() {
-  local a="$1" b="$2" n=0
-  for f in "$a"/frames/*; do
-    [ -f "$b/frames/$(basename "$f")" ] || fail "$(basename "$f") missing in $b"
-    [ "${f%.h5}" != "$f" ] || cmp -s "$f" "$b/frames/$(basename "$f")" || fail "$(basename "$f") differs between $a and $b"
-    n=$((n + 1))
-  done
-  [ "$(ls "$a/frames" | wc -l)" = "$(ls "$b/frames" | wc -l)" ] || fail "frame files differ: $(ls "$b/frames")"
-  cmp -s "$a/thermo.csv" "$b/thermo.csv" || fail "thermo.csv differs between $a and $b"
-  cmp -s "$a/particles.pvd" "$b/particles.pvd" || fail "particles.pvd differs between $a and $b"
-  echo "  identical: $n frames, thermo.csv ($(wc -l < "$a/thermo.csv") lines), particles.pvd"
-}
-
-state() { awk '{print $3}' "/proc/$1/stat" 2> /dev/null; }
-wait_stopped() {  # wait_stopped PID: until the run has stopped itself at its hook
-  while [ "$(state "$1")" != T ]; do
-    kill -0 "$1" 2> /dev/null || return 1
-    sleep 0.02
-  done
-}
 digest() { (cd "$1" && find . -type f ! -name .lock -print0 | sort -z | xargs -0 md5sum); }
 
 # 200 dam-break steps, a frame every 20 (11 frames), a checkpoint every 3 time units (steps 41,
