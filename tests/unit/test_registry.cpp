@@ -24,21 +24,25 @@ const Field kOptionalFields[] = {Field::density,   Field::pressure,     Field::v
                                  Field::viscosity, Field::surface,      Field::coordination,  Field::shifting,
                                  Field::interface, Field::rk,           Field::thermal,       Field::bonds};
 
-TEST(Registry, ShippedScenesAllocateOnlyDeclaredFieldsAndReportDeclaredColumns) {
+TEST(Registry, ShippedScenesAllocateDeclaredFieldsAndReportDeclaredBoundsAndColumns) {
   const auto scenes = shipped_scenes();
   ASSERT_GE(scenes.size(), 20u);
   for (const auto& path : scenes) {
     const Scene sc = load_scene(path);
     const SceneFacts facts = scene_facts(sc);
     std::set<Field> declared;
-    std::set<std::string> created;
+    std::set<std::string> bounds = {"force"};  // the engine's own bound
     for (const EffectSpec& s : effect_specs())
-      if (s.internal ? s.wanted(facts) : facts.has(s.name)) declared.insert(s.allocates.begin(), s.allocates.end());
+      if (s.internal ? s.wanted(facts) : facts.has(s.name)) {
+        declared.insert(s.allocates.begin(), s.allocates.end());
+        bounds.insert(s.dt_bounds.begin(), s.dt_bounds.end());
+      }
     auto sim = make_simulation(sc);
     sim->setup();
     sim->step();
     for (Field f : kOptionalFields)
       EXPECT_TRUE(!sim->state().p.has(f) || declared.count(f)) << path << ": " << field_name(f) << " allocated, undeclared";
+    for (const DtBound& b : sim->dt_bounds()) EXPECT_TRUE(bounds.count(b.name)) << path << ": bound " << b.name << " undeclared";
     const Diagnostics d = sim->diagnostics();
     const std::vector<Column> columns = sim->thermo_columns();
     ASSERT_EQ(d.size(), columns.size()) << path;
