@@ -8,6 +8,7 @@
 
 #include "io/scene.hpp"
 #include "io/setup.hpp"
+#include "solver/thread_governor.hpp"
 
 namespace rheo::test {
 
@@ -29,15 +30,23 @@ inline std::string config(const std::string& name) {
   return std::string(RHEO_SOURCE_DIR) + "/configs/" + name;
 }
 
-// Runs the scene to its end (or `max_steps`), calling `each(sim)` after every step.
+// Runs the scene to its end (or `max_steps`), calling `each(sim)` after every step. Like
+// `rheo run`, with fewer threads while the cores are shared (ThreadGovernor; results do not
+// depend on the thread count), so a loaded machine slows a test down but does not stall it;
+// `adapt_threads` false keeps the current count.
 template <class Each>
-std::unique_ptr<Simulation> run(const Scene& sc, Each&& each, std::int64_t max_steps = -1) {
+std::unique_ptr<Simulation> run(const Scene& sc, Each&& each, std::int64_t max_steps = -1,
+                                bool adapt_threads = true) {
+  const int before = omp_get_max_threads();
+  ThreadGovernor governor(before, adapt_threads);
   auto sim = make_simulation(sc);
   sim->setup();
   while (!sim->finished() && (max_steps < 0 || sim->state().step < max_steps)) {
     sim->step();
     each(*sim);
+    governor.after_step();
   }
+  omp_set_num_threads(before);
   return sim;
 }
 
@@ -45,12 +54,12 @@ inline std::unique_ptr<Simulation> run(const Scene& sc, std::int64_t max_steps =
   return run(sc, [](Simulation&) {}, max_steps);
 }
 
-// Runs the scene with the given OpenMP thread count, restoring the previous count afterwards.
+// Runs the scene on exactly the given OpenMP thread count, restoring the previous count after.
 inline std::unique_ptr<Simulation> run_with_threads(const Scene& sc, int threads,
                                                     std::int64_t max_steps = -1) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(threads);
-  auto sim = run(sc, max_steps);
+  auto sim = run(sc, [](Simulation&) {}, max_steps, false);
   omp_set_num_threads(before);
   return sim;
 }
