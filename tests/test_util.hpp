@@ -26,6 +26,40 @@ inline bool has_column(const Diagnostics& d, const std::string& name) {
   return false;
 }
 
+// A minimal valid scene: a periodic box of water, continuity and pressure, 10 steps.
+inline const char* const kMinimalScene = R"(dimension: 2
+domain:
+  lo: [0, 0]
+  hi: [10, 10]
+  boundary: [periodic, periodic]
+kernel:
+  type: quintic
+  support_radius: 3.0
+materials:
+  water:
+    density: 1.0
+    sound_speed: 1.0
+    viscosity: 0.1
+bodies:
+  - material: water
+    shape: {type: box, lo: [0, 0], hi: [10, 10]}
+    lattice: {type: square, spacing: 1.0}
+effects:
+  continuity: {}
+  pressure: {}
+time:
+  dt: 0.1
+  steps: 10
+)";
+
+// `s` with its first `from` replaced by `to` (a test fails when there is none).
+inline std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) s.replace(pos, from.size(), to);
+  return s;
+}
+
 inline std::string config(const std::string& name) {
   return std::string(RHEO_SOURCE_DIR) + "/configs/" + name;
 }

@@ -9,30 +9,7 @@
 namespace rheo {
 namespace {
 
-const char* kMinimal = R"(dimension: 2
-domain:
-  lo: [0, 0]
-  hi: [10, 10]
-  boundary: [periodic, periodic]
-kernel:
-  type: quintic
-  support_radius: 3.0
-materials:
-  water:
-    density: 1.0
-    sound_speed: 1.0
-    viscosity: 0.1
-bodies:
-  - material: water
-    shape: {type: box, lo: [0, 0], hi: [10, 10]}
-    lattice: {type: square, spacing: 1.0}
-effects:
-  continuity: {}
-  pressure: {}
-time:
-  dt: 0.1
-  steps: 10
-)";
+const char* const kMinimal = test::kMinimalScene;
 
 std::vector<std::string> errors_of(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {
@@ -43,11 +20,8 @@ std::vector<std::string> errors_of(const std::string& text, const std::vector<st
   return {};
 }
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto pos = s.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  if (pos != std::string::npos) s.replace(pos, from.size(), to);
-  return s;
+std::string replace(const std::string& s, const std::string& from, const std::string& to) {
+  return test::replaced(s, from, to);
 }
 
 TEST(Scene, MinimalSceneReadsWithDefaults) {

@@ -5,34 +5,13 @@
 #include <algorithm>
 
 #include "io/scene.hpp"
+#include "tests/test_util.hpp"
 
 namespace rheo {
 namespace {
 
-const char* kScene = R"(dimension: 2
-domain:
-  lo: [0, 0]
-  hi: [10, 10]
-  boundary: [periodic, periodic]
-kernel:
-  type: quintic
-  support_radius: 3.0
-materials:
-  water:
-    density: 1.0
-    sound_speed: 1.0
-bodies:
-  - material: water
-    shape: {type: box, lo: [0, 0], hi: [10, 10]}
-    lattice: {type: square, spacing: 1.0}
-effects:
-  continuity: {}
-  pressure: {}
-time:
-  dt: 0.1
-  adaptive: true
-  steps: 10
-)";
+// A periodic box of water, with an adaptive step (tests/test_util.hpp's minimal scene).
+const std::string kScene = test::replaced(test::kMinimalScene, "  steps: 10", "  adaptive: true\n  steps: 10");
 
 std::vector<std::string> errors_of(const std::vector<std::string>& sets) {
   try {
