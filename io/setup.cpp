@@ -16,6 +16,7 @@ std::unique_ptr<Simulation> make_simulation(const Scene& sc) {
   st.rk_order = sc.rk_order;
   const SceneFacts facts = scene_facts(sc);
   st.neighbors.keep_kernel_values(keeps_kernel_values(facts));
+  st.halo.set_fields(halo_fields(facts));
   for (const auto& m : sc.materials) st.rest_density.push_back(m.rho0);
 
   auto effects = create_effects(facts, g.body);

@@ -169,6 +169,14 @@ bool keeps_kernel_values(const SceneFacts& scene) {
   return false;
 }
 
+std::uint32_t halo_fields(const SceneFacts& scene) {
+  std::uint32_t mask = 0;
+  for (const EffectSpec& s : effect_specs())
+    if (s.internal ? s.wanted(scene) : scene.has(s.name))
+      for (Field f : s.reads_from_neighbours) mask |= field_bit(f);
+  return mask;
+}
+
 Vec body_acceleration(const SceneFacts& scene, int material) {
   Vec g = Vec::Zero();
   for (const ListedEffect& e : scene.effects) {

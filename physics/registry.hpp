@@ -202,6 +202,10 @@ std::vector<std::unique_ptr<Effect>> create_effects(const SceneFacts& scene, con
 // pair slot) next to dW/dr / r.
 bool keeps_kernel_values(const SceneFacts& scene);
 
+// The optional fields the created effects read from neighbours (field_bit mask): what a halo
+// must keep current.
+std::uint32_t halo_fields(const SceneFacts& scene);
+
 // The acceleration the listed body forces (gravity, body_force) give `material`, summed in the
 // order of the scene file.
 Vec body_acceleration(const SceneFacts& scene, int material);

@@ -34,14 +34,20 @@ class Halo {
  public:
   // Wraps owned particles into the box and rebuilds the halo copies for the given cutoff.
   void build(Particles& p, const Domain& domain, double cutoff);
-  // Copies the current values of every field from the owned sources into their halo copies.
-  void refresh(Particles& p) const { p.refresh_halo(src_, shift_); }
+  // Copies the current values of the core fields and of the halo fields (set_fields) from the
+  // owned sources into their halo copies.
+  void refresh(Particles& p) const { p.refresh_halo(src_, shift_, fields_); }
+  // The optional fields that neighbours are read for (field_bit mask; default every field):
+  // the union of what the scene's effects declare they read from neighbours.
+  void set_fields(std::uint32_t fields) { fields_ = fields; }
+  std::uint32_t fields() const { return fields_; }
   std::size_t size() const { return src_.size(); }
   const std::vector<std::size_t>& sources() const { return src_; }
 
  private:
   std::vector<std::size_t> src_;
   std::vector<Vec> shift_;
+  std::uint32_t fields_ = kAllFields;
 };
 
 // Neighbour lists of owned particles. The candidates of i (the particles within support + skin

@@ -201,16 +201,20 @@ void Particles::copy_to_halo(const std::vector<std::size_t>& src, const std::vec
   for (std::size_t g = 0; g < src.size(); ++g) x[n_local + g] += shift_by[g];
 }
 
-void Particles::refresh_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by) {
+void Particles::refresh_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by,
+                             std::uint32_t fields) {
   const auto n = static_cast<std::ptrdiff_t>(src.size());
-  for_each_field([&](const char*, auto& f) {
+  auto copy = [&](auto& f) {
     if (f.size() != n_local + src.size() || f.empty()) return;
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (std::ptrdiff_t g = 0; g < n; ++g) f[n_local + static_cast<std::size_t>(g)] = f[src[static_cast<std::size_t>(g)]];
+  };
+  copy(v); copy(a); copy(m); copy(id); copy(material); copy(phase); copy(motion);
+  for_each_optional_field([&](Field field, auto& f) {
     // The RK coefficients (320 bytes a particle) are read for the particle whose sums they
     // correct, an owned one, never for a neighbour: copies of them in the halo would be stale
     // but unread. (copy_to_halo, at each halo build, still copies them.)
-    if (static_cast<const void*>(&f) == static_cast<const void*>(&rk)) return;
-#pragma omp parallel for schedule(static) if (n > 4096)
-    for (std::ptrdiff_t g = 0; g < n; ++g) f[n_local + static_cast<std::size_t>(g)] = f[src[static_cast<std::size_t>(g)]];
+    if (field != Field::rk && (fields & field_bit(field))) copy(f);
   });
   for (std::size_t g = 0; g < src.size(); ++g) x[n_local + g] = x[src[g]] + shift_by[g];
 }

@@ -10,6 +10,7 @@
 // now, another rank's particles later). Loops that compute per-particle results run over owned
 // particles only and read halo copies as neighbours.
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "solver/types.hpp"
@@ -33,6 +34,9 @@ enum class Field {
 
 // The field's name in declarations and help texts.
 const char* field_name(Field f);
+// A set of optional fields as a bit mask (bit f for Field f).
+constexpr std::uint32_t field_bit(Field f) { return 1u << static_cast<unsigned>(f); }
+constexpr std::uint32_t kAllFields = ~0u;
 
 // A particle's bonds: partners by id (ids survive reordering), with rest lengths. Bonds are
 // stored on both ends, so each end computes its own force (gather-only loops).
@@ -100,6 +104,19 @@ struct Particles {
     visit("e", e); visit("de", de); visit("T", T); visit("hold_T", hold_T); visit("bonds", bonds);
   }
 
+  // Visits every optional field vector with the Field it belongs to: (Field, vector&). The
+  // core vectors and these are together every vector of for_each_field (a test checks it).
+  template <class Visitor>
+  void for_each_optional_field(Visitor&& visit) {
+    visit(Field::density, rho); visit(Field::density, drho); visit(Field::pressure, P);
+    visit(Field::velocity_grad, grad_v); visit(Field::density_grad, grad_rho); visit(Field::viscosity, eta);
+    visit(Field::surface, divr); visit(Field::surface, normal); visit(Field::surface, surface);
+    visit(Field::coordination, coordination); visit(Field::shifting, shift); visit(Field::interface, chi);
+    visit(Field::rk, rk); visit(Field::rk, rk_fallback);
+    visit(Field::thermal, e); visit(Field::thermal, de); visit(Field::thermal, T); visit(Field::thermal, hold_T);
+    visit(Field::bonds, bonds);
+  }
+
   // Appends one owned particle with core fields set; optional fields get zero/default values.
   void add(const Vec& pos, const Vec& vel, double mass, int mat, Phase ph, Motion mo);
 
@@ -116,8 +133,11 @@ struct Particles {
   // Resizes every allocated field to n_local + count and copies halo entry g from src[g];
   // positions get the periodic shift added.
   void copy_to_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by);
-  // Refreshes every field of the existing halo entries from their sources.
-  void refresh_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by);
+  // Refreshes the existing halo entries from their sources: the core fields, and the optional
+  // fields in `fields` (field_bit mask; the RK coefficients never: they are read for owned
+  // particles only).
+  void refresh_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by,
+                    std::uint32_t fields = kAllFields);
 
   // Bytes held by all field vectors (capacity), for memory reports and allocation tests.
   std::size_t bytes() const;

@@ -102,3 +102,41 @@ TEST(Registry, DeclaredRangeIsCheckedWithItsKey) {
 
 }  // namespace
 }  // namespace rheo
+
+namespace rheo {
+namespace {
+
+// Every vector of Particles::for_each_field is a core vector or one of
+// for_each_optional_field's: the halo refresh, which copies core fields and the declared
+// optional ones, cannot miss a field that was added to one list only.
+TEST(Registry, OptionalFieldListCoversEveryNonCoreVector) {
+  Particles p;
+  std::set<const void*> all, optional;
+  p.for_each_field([&](const char*, auto& f) { all.insert(&f); });
+  p.for_each_optional_field([&](Field, auto& f) { optional.insert(&f); });
+  const std::set<const void*> core = {&p.x, &p.v, &p.a, &p.m, &p.id, &p.material, &p.phase, &p.motion};
+  for (const void* f : optional) EXPECT_TRUE(all.count(f) && !core.count(f));
+  EXPECT_EQ(all.size(), core.size() + optional.size());
+}
+
+// The halo refresh copies the core fields and the optional fields of its mask only.
+TEST(Registry, HaloRefreshCopiesDeclaredFieldsOnly) {
+  Particles p;
+  p.add(Vec(0.5, 0, 0), Vec(1, 0, 0), 1.0, 0, Phase::fluid, Motion::free);
+  p.allocate(Field::density);
+  p.allocate(Field::pressure);
+  p.rho[0] = 2.0;
+  p.P[0] = 3.0;
+  p.copy_to_halo({0}, {Vec(10, 0, 0)});
+  p.rho[0] = 4.0;
+  p.P[0] = 5.0;
+  p.v[0] = Vec(6, 0, 0);
+  p.refresh_halo({0}, {Vec(10, 0, 0)}, field_bit(Field::density));
+  EXPECT_EQ(p.rho[1], 4.0);
+  EXPECT_EQ(p.P[1], 3.0);  // not in the mask: the copy of the halo build
+  EXPECT_EQ(p.v[1][0], 6.0);  // core
+  EXPECT_EQ(p.x[1][0], 10.5);
+}
+
+}  // namespace
+}  // namespace rheo
