@@ -1108,10 +1108,7 @@ class SceneReader {
     };
     check_effects(facts, report);
     // A material law that needs an effect.
-    std::vector<bool> free_material(sc.materials.size(), false);
-    for (const BodyFacts& b : facts.bodies)
-      if (b.motion == Motion::free && static_cast<std::size_t>(b.material) < sc.materials.size())
-        free_material[static_cast<std::size_t>(b.material)] = true;
+    const std::vector<bool> free_material = facts.free_materials();
     for (std::size_t k = 0; k < sc.materials.size(); ++k)
       if (free_material[k] && sc.materials[k].eos.type == EosType::ideal_gas && !thermal)
         errors.add(eos_type_at[sc.materials[k].name], "materials." + sc.materials[k].name + ".eos.type",

@@ -73,12 +73,6 @@ void check_fluid_meets_solid(const SceneFacts& sc, RuleReport& report) {
   need(!(sc.has_body(Phase::fluid) && sc.has_body(Phase::solid) && !sc.has("walls")), report, "effects",
        "fluid meets solid bodies: add effect 'walls' so solids push back on the fluid");
 }
-
-std::vector<ViscosityLaw> viscosity_laws(const SceneFacts& sc) {
-  std::vector<ViscosityLaw> laws;
-  for (const auto& m : sc.materials) laws.push_back(m.viscosity);
-  return laws;
-}
 }  // namespace
 
 EffectSpec summation_spec() {
@@ -203,7 +197,7 @@ EffectSpec viscosity_spec() {
     if (!sc.has("pressure")) check_fluid_meets_solid(sc, r);
   };
   s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
-    return std::make_unique<Viscosity>(viscosity_laws(sc), o->number("c_visc"));
+    return std::make_unique<Viscosity>(sc.laws(&Material::viscosity), o->number("c_visc"));
   };
   return s;
 }

@@ -154,6 +154,14 @@ std::vector<bool> SceneFacts::can_be_solid() const {
   return solid;
 }
 
+std::vector<bool> SceneFacts::free_materials() const {
+  std::vector<bool> free(materials.size(), false);
+  for (const BodyFacts& b : bodies)
+    if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size() && b.motion == Motion::free)
+      free[static_cast<std::size_t>(b.material)] = true;
+  return free;
+}
+
 std::vector<bool> SceneFacts::walls() const {
   std::vector<bool> wall(materials.size(), false);
   for (const BodyFacts& b : bodies)

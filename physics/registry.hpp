@@ -141,6 +141,15 @@ struct SceneFacts {
   // body that can freeze), and whether it forms a wall (a solid body that is not free).
   std::vector<bool> can_be_solid() const;
   std::vector<bool> walls() const;
+  // Per material: whether a free body is made of it (walls never change phase or flow).
+  std::vector<bool> free_materials() const;
+  // One law of every material, in material order (what an effect evaluates per particle).
+  template <class Law>
+  std::vector<Law> laws(Law Material::*law) const {
+    std::vector<Law> out;
+    for (const Material& m : materials) out.push_back(m.*law);
+    return out;
+  }
 };
 
 // ---- declarations -------------------------------------------------------------------------

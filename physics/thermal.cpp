@@ -128,14 +128,6 @@ void Heating::force(State& st) {
 }
 
 // ---- declarations ------------------------------------------------------------------------
-namespace {
-std::vector<ThermalLaw> thermal_laws(const SceneFacts& sc) {
-  std::vector<ThermalLaw> laws;
-  for (const auto& m : sc.materials) laws.push_back(m.thermal);
-  return laws;
-}
-}  // namespace
-
 EffectSpec temperature_spec() {
   EffectSpec s;
   s.name = "temperature";
@@ -146,7 +138,7 @@ EffectSpec temperature_spec() {
   s.allocates = {Field::thermal};
   s.wanted = [](const SceneFacts& sc) { return sc.needs(Field::thermal); };
   s.create = [](const SceneFacts& sc, const OptionValues*, const std::vector<int>&) {
-    return std::make_unique<TemperatureFromEnergy>(thermal_laws(sc));
+    return std::make_unique<TemperatureFromEnergy>(sc.laws(&Material::thermal));
   };
   return s;
 }
@@ -177,7 +169,7 @@ EffectSpec heat_conduction_spec() {
             "no material has conductivity > 0, so nothing would conduct: give a material's conductivity");
   };
   s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
-    return std::make_unique<HeatConduction>(thermal_laws(sc), o->word("mean") == "harmonic", o->number("c_heat"));
+    return std::make_unique<HeatConduction>(sc.laws(&Material::thermal), o->word("mean") == "harmonic", o->number("c_heat"));
   };
   return s;
 }
@@ -227,10 +219,7 @@ EffectSpec phase_change_spec() {
               "material 'NAME' has no latent heat: give latent_heat > 0 or temperature_band > 0 (the hysteresis "
               "band that keeps particles from flipping back and forth)"}};
   s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
-    std::vector<bool> free_material(sc.materials.size(), false);
-    for (const BodyFacts& b : sc.bodies)
-      if (b.motion == Motion::free && b.material >= 0 && static_cast<std::size_t>(b.material) < sc.materials.size())
-        free_material[static_cast<std::size_t>(b.material)] = true;
+    const std::vector<bool> free_material = sc.free_materials();
     for (std::size_t k = 0; k < sc.materials.size(); ++k) {
       if (!free_material[k]) continue;
       const Material& m = sc.materials[k];
@@ -243,7 +232,7 @@ EffectSpec phase_change_spec() {
     }
   };
   s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
-    return std::make_unique<PhaseChange>(thermal_laws(sc), o->number("temperature_band"));
+    return std::make_unique<PhaseChange>(sc.laws(&Material::thermal), o->number("temperature_band"));
   };
   return s;
 }

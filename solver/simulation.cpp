@@ -60,6 +60,7 @@ Simulation::Simulation(State state, std::vector<std::unique_ptr<Effect>> effects
   max_speed_ = numerics_.max_speed < 0.0 ? std::numeric_limits<double>::infinity() : numerics_.max_speed;
   st_.dt = time_.dt;
   st_.bulk_fast_path = numerics_.bulk_fast_path;
+  columns_ = make_thermo_columns();  // the effects' columns are set when they are created
   initial_particles_ = st_.p.n_local;
 }
 
@@ -407,7 +408,7 @@ void Simulation::check_health() const {
   }
 }
 
-std::vector<Column> Simulation::thermo_columns() const {
+std::vector<Column> Simulation::make_thermo_columns() const {
   std::vector<Column> c = {
       {"step", "", "steps taken"},
       {"time", "time", "simulated time"},
@@ -448,7 +449,7 @@ Diagnostics Simulation::diagnostics() const {
     for (std::size_t k = 0; k < e->columns().size(); ++k)
       if (e->columns()[k].stored_energy) total += values[before + k];
   }
-  const std::vector<Column> columns = thermo_columns();
+  const std::vector<Column>& columns = columns_;
   if (columns.size() == values.size() + 1) values.push_back(total);  // total_energy
   Diagnostics d;
   d.reserve(values.size());

@@ -89,7 +89,7 @@ class Simulation {
   // The thermo.csv columns: the engine's (step, time, dt, particles, kinetic_energy, momentum,
   // mass, lost_particles where removed), each effect's declared ones, and total_energy when an
   // effect declares a stored energy. Known before the first step.
-  std::vector<Column> thermo_columns() const;
+  const std::vector<Column>& thermo_columns() const { return columns_; }
   // The current value of every column of thermo_columns(), named.
   Diagnostics diagnostics() const;
   // The time-step bounds at the current state; the smallest is the active one.
@@ -130,6 +130,8 @@ class Simulation {
   int builds_ = 0;
   std::vector<Vec> x_at_build_;  // owned positions at the last neighbour build
   double max_speed_ = 0.0;
+  std::vector<Column> columns_;  // thermo_columns(), fixed for the run
+  std::vector<Column> make_thermo_columns() const;
   std::string active_bound_ = "fixed";
   StageTimers timers_;
   std::int64_t particle_steps_ = 0;
