@@ -34,8 +34,17 @@ if(RHEO_SANITIZE)
   add_link_options(${RHEO_SANITIZE_FLAGS})
 endif()
 
+# ON builds rheo for several ranks (mpirun -np P rheo run SCENE); the default build is serial
+# and needs no MPI. Use a separate folder: cmake -S . -B build-mpi -DRHEO_WITH_MPI=ON
+option(RHEO_WITH_MPI "run on several ranks through MPI" OFF)
+if(RHEO_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
 # The library holds everything but main(), so tests drive the real solver in-process.
 add_library(rheo_core
+  solver/comm.cpp
+  solver/decomposition.cpp
   solver/particles.cpp
   solver/neighbors.cpp
   solver/kernels.cpp
@@ -77,13 +86,18 @@ if(RHEO_SANITIZE)
 else()
   set(RHEO_SANITIZE_OPTION "no sanitizers")
 endif()
+if(RHEO_WITH_MPI)
+  set(RHEO_MPI_OPTION "MPI ${MPI_CXX_VERSION}")
+else()
+  set(RHEO_MPI_OPTION "no MPI")
+endif()
 set(RHEO_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
 add_custom_target(rheo_build_info
   BYPRODUCTS ${RHEO_BUILD_INFO}
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${RHEO_BUILD_INFO}
           -DVERSION=${PROJECT_VERSION} "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
           -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-          "-DOPTIONS=${RHEO_PHYSICS_OPTION}, OpenMP ${OpenMP_CXX_VERSION}, no MPI, ${RHEO_SANITIZE_OPTION}"
+          "-DOPTIONS=${RHEO_PHYSICS_OPTION}, OpenMP ${OpenMP_CXX_VERSION}, ${RHEO_MPI_OPTION}, ${RHEO_SANITIZE_OPTION}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/build_info.cmake
   COMMENT "build info")
 target_sources(rheo_core PRIVATE ${RHEO_BUILD_INFO})
@@ -94,6 +108,10 @@ target_compile_options(rheo_core PRIVATE ${RHEO_WARNINGS} ${RHEO_MATH})
 target_link_libraries(rheo_core PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX fmt::fmt
                       ${VTK_LIBRARIES} HDF5::HDF5)
 vtk_module_autoinit(TARGETS rheo_core MODULES ${VTK_LIBRARIES})
+if(RHEO_WITH_MPI)
+  target_compile_definitions(rheo_core PUBLIC RHEO_WITH_MPI=1)
+  target_link_libraries(rheo_core PUBLIC MPI::MPI_CXX)
+endif()
 
 add_executable(rheo io/main.cpp)
 target_compile_options(rheo PRIVATE ${RHEO_WARNINGS} ${RHEO_MATH})

@@ -9,12 +9,14 @@
 #include <iostream>
 
 #include "io/build_info.hpp"
+#include "io/fileio.hpp"
 #include "io/help.hpp"
 #include "io/reader.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "io/sweep.hpp"
 #include "physics/registry.hpp"
+#include "solver/comm.hpp"
 
 namespace {
 constexpr int kMaxThreads = 4096;
@@ -138,7 +140,33 @@ int execute(Command& c) {
 }
 }  // namespace
 
+// Every error of a run on several ranks is seen by every rank (the scene, read by each; the
+// health check and the time step, agreed by all; the files, written by the root rank, whose
+// failures are sent to the others): the root rank reports it and every rank exits with its
+// code. A problem with one particle's data that only the rank holding it can see
+// (ParticleInputError) is reported by that rank, which then ends them all (Comm::abort).
+static int report(int code, const std::string& message, bool everywhere) {
+  const rheo::Comm& comm = rheo::Comm::world();
+  if (!everywhere && comm.size() > 1) {
+    std::cerr << message << std::flush;
+    rheo::Comm::abort(code);
+  }
+  if (comm.root()) std::cerr << message << std::flush;
+  return code;
+}
+
+static int run_main(int argc, char** argv);
+
 int main(int argc, char** argv) {
+  rheo::Comm::init(argc, argv);
+  // Only the root rank prints to the terminal (errors apart: report()).
+  if (!rheo::Comm::world().root()) std::cout.setstate(std::ios::badbit);
+  const int code = run_main(argc, argv);
+  rheo::Comm::finalize();
+  return code;
+}
+
+static int run_main(int argc, char** argv) {
   // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported naming the
   // file, instead of killing the process with SIGXFSZ.
   std::signal(SIGXFSZ, SIG_IGN);
@@ -167,10 +195,9 @@ int main(int argc, char** argv) {
     return execute(c);
   } catch (const YAML::Exception& e) {
     // A file that cannot be opened has no position (a null mark).
-    std::cerr << c.sweep_input;
-    if (!e.mark.is_null()) std::cerr << ":" << e.mark.line + 1 << ":" << e.mark.column + 1;
-    std::cerr << ": error: " << e.msg << "\n";
-    return rheo::kExitBadInput;
+    std::string msg = c.sweep_input;
+    if (!e.mark.is_null()) msg += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    return report(rheo::kExitBadInput, msg + ": error: " + e.msg + "\n", true);
   } catch (const rheo::InputError& e) {
     // Scene errors come as file:line:col lines; one found later (at set-up) is given the file.
     std::string msg = e.what();
@@ -178,13 +205,12 @@ int main(int argc, char** argv) {
     if (msg.find("error: ") == std::string::npos) msg = file + ": error: " + msg;
     else if (msg.rfind("error: ", 0) == 0) msg = file + ": " + msg;
     if (msg.empty() || msg.back() != '\n') msg += '\n';
-    std::cerr << msg;
-    return rheo::kExitBadInput;
+    return report(rheo::kExitBadInput, msg, dynamic_cast<const rheo::ParticleInputError*>(&e) == nullptr);
   } catch (const rheo::NumericalFailure& e) {
-    std::cerr << "error: numerical failure at " << e.what() << "\n";
-    return rheo::kExitNumerical;
+    return report(rheo::kExitNumerical, std::string("error: numerical failure at ") + e.what() + "\n", true);
+  } catch (const rheo::IoError& e) {
+    return report(rheo::kExitOther, std::string("error: ") + e.what() + "\n", true);
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return rheo::kExitOther;
+    return report(rheo::kExitOther, std::string("error: ") + e.what() + "\n", false);
   }
 }

@@ -67,6 +67,33 @@ class SignalGuard {
   struct sigaction old_term_ {}, old_int_ {}, old_usr1_ {};
 };
 
+// ---- several ranks: the root rank writes, every rank agrees ---------------------------------
+// Runs f on the root rank only (files are written by one rank); an InputError or IoError that
+// it throws is thrown on every rank, with the same message, so that every rank ends the same
+// way and none waits for the others forever. One rank: f().
+template <class F>
+void on_root(F&& f) {
+  const Comm& comm = Comm::world();
+  if (comm.size() == 1) {
+    f();
+    return;
+  }
+  std::string failure;  // kind letter, then the message
+  if (comm.root()) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      failure = std::string("I") + e.what();
+    } catch (const IoError& e) {
+      failure = std::string("O") + e.what();
+    }
+  }
+  failure = comm.broadcast(failure, 0);
+  if (failure.empty()) return;
+  if (failure[0] == 'I') throw InputError(failure.substr(1));
+  throw IoError(failure.substr(1));
+}
+
 const char* signal_name(int s) {
   return s == SIGTERM ? "SIGTERM" : s == SIGINT ? "SIGINT" : s == SIGUSR1 ? "SIGUSR1" : "signal";
 }
@@ -349,7 +376,7 @@ class RunDriver {
       if (resumed_) {
         sim_.resume(from_->run);
       } else {
-        thermo_->row(sim_.diagnostics());
+        thermo_row();
         write_frame(st_.p, st_.time);
       }
       progress_.begin(st_);
@@ -357,7 +384,7 @@ class RunDriver {
       while (!sim_.finished()) {
         sim_.step();
         report_changes();
-        if (st_.step % sc_.output.thermo_every == 0) thermo_->row(sim_.diagnostics());
+        if (st_.step % sc_.output.thermo_every == 0) thermo_row();
         if (frame_due()) {
           // A frame is written only from a state that passed the health check: no NaN on disk.
           if (sc_.numerics.check_every > 1 && st_.step % sc_.numerics.check_every != 0) sim_.check_health();
@@ -365,9 +392,19 @@ class RunDriver {
           prog_.last_frame_step = st_.step;
         }
         report_step();
-        const int sig = g_signal;
+        int sig = g_signal;
         if (sig != 0) g_signal = 0;
-        const std::string why = checkpoint_due(sig);
+        // Every rank acts on a signal that any rank got, and on the root's wall clock.
+        bool wall_due = comm_.root() && sc_.output.checkpoint_every_wall > 0 &&
+                        seconds_since(last_checkpoint_wall_) >= sc_.output.checkpoint_every_wall;
+        if (comm_.size() > 1) {
+          std::vector<std::int64_t> flags{sig, wall_due ? 1 : 0};
+          std::vector<std::int64_t> agreed = flags;
+          comm_.sum(agreed);
+          sig = static_cast<int>(comm_.max(static_cast<double>(sig)));
+          wall_due = agreed[1] > 0;
+        }
+        const std::string why = checkpoint_due(sig, wall_due);
         if (!why.empty() && !sim_.finished()) {
           progress_.clear();
           checkpoint(why);
@@ -379,7 +416,7 @@ class RunDriver {
         write_frame(st_.p, st_.time);
         prog_.last_frame_step = st_.step;
       }
-      if (st_.step % sc_.output.thermo_every != 0) thermo_->row(sim_.diagnostics());
+      if (st_.step % sc_.output.thermo_every != 0) thermo_row();
       if (sc_.output.checkpoint_at_end) checkpoint("end of run");
     } catch (const NumericalFailure& ex) {
       return failed(ex);
@@ -388,7 +425,7 @@ class RunDriver {
       throw;
     }
     report_summary();
-    write_atomically(out_ / "status", "finished\n");
+    on_root([&] { write_atomically(out_ / "status", "finished\n"); });
     return kExitOk;
   }
 
@@ -397,6 +434,15 @@ class RunDriver {
   // The folder, the resolved scene, the status, log.txt and thermo.csv; on a restart the frame
   // indexes are restored to the checkpoint's frames and later frames removed.
   void open_outputs() {
+    on_root([&] { open_files(); });
+    if (!resumed_) {
+      prog_.next_frame_time = sc_.output.every_time > 0 ? sc_.output.every_time : 0.0;
+      prog_.next_checkpoint_time = sc_.output.checkpoint_every_time;
+    } else {
+      prog_ = from_->output;
+    }
+  }
+  void open_files() {
     if (resumed_) remove_temporaries(out_);
     fs::create_directories(out_ / "frames");
     write_atomically(out_ / "scene.resolved.yaml", "# " + sc_.path +
@@ -406,26 +452,51 @@ class RunDriver {
     if (resumed_) truncate_thermo(out_ / "thermo.csv", from_->run.step);
     log_.emplace(out_ / "log.txt", opt_.quiet, resumed_);
     thermo_.emplace(out_ / "thermo.csv", resumed_);
-    if (!resumed_) {
-      prog_.next_frame_time = sc_.output.every_time > 0 ? sc_.output.every_time : 0.0;
-      prog_.next_checkpoint_time = sc_.output.checkpoint_every_time;
-      return;
-    }
-    prog_ = from_->output;
-    remove_frames_from(out_, prog_.frames);
+    if (!resumed_) return;
+    const OutputProgress& prog = from_->output;
+    remove_frames_from(out_, prog.frames);
     std::vector<std::pair<double, std::string>> frames, bonds;
-    for (std::int64_t k = 0; k < prog_.frames; ++k) {
-      const double t = prog_.frame_times[static_cast<std::size_t>(k)];
+    for (std::int64_t k = 0; k < prog.frames; ++k) {
+      const double t = prog.frame_times[static_cast<std::size_t>(k)];
       frames.emplace_back(t, frame_file(k, "particles", "vtu"));
       bonds.emplace_back(t, frame_file(k, "bonds", "vtu"));
     }
     if (vtu_) pvd_.assign(frames);
     if (vtu_ && sc_.output.bonds_as_lines) bond_pvd_.assign(bonds);
     if (hdf5_)
-      xmf_.restore(out_.string(), prog_.frame_times, [&](std::int64_t k) { return frame_file(k, "particles", "h5"); });
+      xmf_.restore(out_.string(), prog.frame_times, [&](std::int64_t k) { return frame_file(k, "particles", "h5"); });
   }
 
-  void write_frame(const Particles& p, double t) {
+  // One thermo.csv row: the columns are sums over every rank (each rank computes them).
+  void thermo_row() {
+    const Diagnostics d = sim_.diagnostics();
+    on_root([&] { thermo_->row(d); });
+  }
+  // A line every rank logs at the same point (the root rank writes it).
+  void log(const std::string& line) {
+    on_root([&] { log_->line(line); });
+  }
+  // A line of the root rank alone (the others are not waiting for it): a failed write ends
+  // every rank (Comm::abort) instead of leaving them waiting.
+  void log_alone(const std::string& line) {
+    try {
+      log_->line(line);
+    } catch (const IoError& e) {
+      if (comm_.size() == 1) throw;
+      std::cerr << "error: " << e.what() << "\n" << std::flush;
+      Comm::abort(kExitOther);
+    }
+  }
+
+  // Frames hold the particles of every rank in ascending id (row k is particle id k, until
+  // particles are removed), whatever the number of ranks.
+  void write_frame(const Particles& owned, double t) {
+    const Particles all = gather_by_id(owned, comm_);
+    on_root([&] { write_frame_files(all, t); });
+    ++prog_.frames;
+    prog_.frame_times.push_back(t);
+  }
+  void write_frame_files(const Particles& p, double t) {
     const std::int64_t k = prog_.frames;
     if (vtu_) {
       const fs::path f = out_ / frame_file(k, "particles", "vtu");
@@ -442,8 +513,6 @@ class RunDriver {
       write_h5_frame(f.string(), p, sc_.output.fields, t, &sc_.materials);
       unsynced_.push_back(f);
     }
-    ++prog_.frames;
-    prog_.frame_times.push_back(t);
     if (vtu_) pvd_.add(t, frame_file(k, "particles", "vtu"));
     if (vtu_ && sc_.output.bonds_as_lines) bond_pvd_.add(t, frame_file(k, "bonds", "vtu"));
     if (hdf5_) xmf_.add(out_.string(), t, frame_file(k, "particles", "h5"));
@@ -451,10 +520,26 @@ class RunDriver {
 
   // The frames written since the last checkpoint count as written in this one, so they (and
   // thermo.csv) are put on disk first: a power cut cannot leave it pointing at lost frames.
-  void write_checkpoint_of(const Particles& p, RunState rs, const std::string& why) {
+  void write_checkpoint_of(const Particles& owned, RunState rs, const std::string& why) {
+    // The particles of every rank in id order, their positions at the last build alongside;
+    // the effects' counters summed over ranks (a restart on any number of ranks gives them to
+    // its root rank).
+    const bool at_build = rs.x_at_build.size() == owned.n_local;
+    if (comm_.any(!at_build)) rs.x_at_build.clear();
+    const Particles p = gather_by_id(owned, comm_, rs.x_at_build.empty() ? nullptr : &rs.x_at_build);
+    for (auto& counters : rs.effects)
+      for (auto& [name, value] : counters) {
+        ExactSum total;
+        total += value;
+        value = comm_.sum(total);
+      }
+    ++prog_.checkpoints;
+    on_root([&] { write_checkpoint_file(p, std::move(rs), why); });
+    last_checkpoint_wall_ = Clock::now();
+  }
+  void write_checkpoint_file(const Particles& p, RunState rs, const std::string& why) {
     Checkpoint c;
     c.run = std::move(rs);
-    ++prog_.checkpoints;
     c.output = prog_;
     c.scene = yaml_text(sc_.resolved);
     c.scene_path = sc_.path;
@@ -470,7 +555,6 @@ class RunDriver {
     for (std::size_t k = 0; k + static_cast<std::size_t>(sc_.output.checkpoint_keep) < all.size(); ++k)
       fs::remove(all[k]);
     log_->line(fmt::format("checkpoint {} (step {}, t = {:.9g}; {})", path.string(), c.run.step, c.run.time, why));
-    last_checkpoint_wall_ = Clock::now();
   }
   void checkpoint(const std::string& why) { write_checkpoint_of(st_.p, sim_.run_state(), why); }
 
@@ -484,40 +568,41 @@ class RunDriver {
 
   // Why a checkpoint is due after this step ("" when none): simulated time, wall time, or a
   // signal received (`sig`).
-  std::string checkpoint_due(int sig) {
+  std::string checkpoint_due(int sig, bool wall_due) {
     std::string why;
     if (sc_.output.checkpoint_every_time > 0 && st_.time >= prog_.next_checkpoint_time - 1e-9 * st_.dt) {
       why = "every_time";
       while (prog_.next_checkpoint_time <= st_.time + 1e-9 * st_.dt)
         prog_.next_checkpoint_time += sc_.output.checkpoint_every_time;
     }
-    if (sc_.output.checkpoint_every_wall > 0 && seconds_since(last_checkpoint_wall_) >= sc_.output.checkpoint_every_wall)
-      why = "every_wall";
+    if (wall_due) why = "every_wall";
     if (sig != 0) why = signal_name(sig);
     return why;
   }
 
   // ---- reporting ----------------------------------------------------------------------------
   void log_start() {
-    log_->line(fmt::format("rheo: {} | {}D, {} particles, {} thread(s){}", sc_.path, sc_.dim, st_.p.n_local,
-                           governor_.max_threads(),
+    log(fmt::format("rheo: {} | {}D, {} particles, {}{} thread(s){}", sc_.path, sc_.dim,
+                    std::max(sim_.particles(), st_.p.n_local),
+                           comm_.size() > 1 ? fmt::format("{} ranks x ", comm_.size()) : "", governor_.max_threads(),
                            governor_.max_threads() > 1 && !opt_.fixed_threads ? " (fewer while the cores are shared)" : ""));
-    log_->line(fmt::format("kernel {}, h = {}; effects: {}", kernel_name(sc_), sc_.support_radius, effect_list(sc_)));
-    log_->line(build_info().line());
+    log(fmt::format("kernel {}, h = {}; effects: {}", kernel_name(sc_), sc_.support_radius, effect_list(sc_)));
+    log(build_info().line());
     if (resumed_)
-      log_->line(fmt::format("restart: from {} (step {}, t = {:.9g}, {} frames so far)", from_path_, from_->run.step,
+      log(fmt::format("restart: from {} (step {}, t = {:.9g}, {} frames so far)", from_path_, from_->run.step,
                              from_->run.time, prog_.frames));
   }
 
   // A changed thread count, particles removed at an open face.
   void report_changes() {
-    if (const std::string change = governor_.after_step(); !change.empty()) {
+    // The thread count is each rank's own (the cores it shares): the root rank logs its own.
+    if (const std::string change = governor_.after_step(); !change.empty() && comm_.root()) {
       progress_.clear();
-      log_->line(fmt::format("step {}: {}", st_.step, change));
+      log_alone(fmt::format("step {}: {}", st_.step, change));
     }
     if (sim_.lost_particles() != lost_) {
       progress_.clear();
-      log_->line(fmt::format("step {}: {} particle(s) left the domain and were removed (numerics.lost: remove); "
+      log(fmt::format("step {}: {} particle(s) left the domain and were removed (numerics.lost: remove); "
                              "{} removed so far",
                              st_.step, sim_.lost_particles() - lost_, sim_.lost_particles()));
       lost_ = sim_.lost_particles();
@@ -533,12 +618,12 @@ class RunDriver {
       double ke = 0.0;
       for (const auto& [name, value] : d)
         if (name == "kinetic_energy") ke = value;
-      log_->line(fmt::format("step {:>8}  t = {:<12.6g} dt = {:<10.4g} ({})  KE = {:<12.6g} {}", st_.step, st_.time,
+      log(fmt::format("step {:>8}  t = {:<12.6g} dt = {:<10.4g} ({})  KE = {:<12.6g} {}", st_.step, st_.time,
                              st_.dt, sim_.active_bound(), ke, progress_.summary(st_, rate)));
       if (opt_.verbose) {
         std::string all;
         for (const auto& [name, value] : d) all += fmt::format(" {}={:.6g}", name, value);
-        log_->line("  " + all);
+        log("  " + all);
       }
     }
     progress_.tick(st_, rate);
@@ -547,26 +632,27 @@ class RunDriver {
   int stop(int sig, const std::string& why) {
     progress_.clear();
     if (sim_.finished()) checkpoint(why);
-    log_->line(fmt::format("stopped by {} at step {}; continue with: rheo run --restart {}", signal_name(sig), st_.step,
+    log(fmt::format("stopped by {} at step {}; continue with: rheo run --restart {}", signal_name(sig), st_.step,
                            out_.string()));
-    write_atomically(out_ / "status", "interrupted\n");
+    on_root([&] { write_atomically(out_ / "status", "interrupted\n"); });
     return kExitOther;
   }
 
   // The last good state goes to a frame and a checkpoint, to look at or continue from.
   int failed(const NumericalFailure& ex) {
     progress_.clear();
-    log_->line(fmt::format("error: numerical failure at {}", ex.what()));
+    log(fmt::format("error: numerical failure at {}", ex.what()));
     const std::string file = "frames/last_good.vtu";
-    write_vtu((out_ / file).string(), sim_.last_good(), sc_.output.fields, sim_.last_good_time(), &sc_.materials);
+    const Particles all = gather_by_id(sim_.last_good(), comm_);
+    on_root([&] { write_vtu((out_ / file).string(), all, sc_.output.fields, sim_.last_good_time(), &sc_.materials); });
     RunState rs = sim_.run_state();
     rs.step = sim_.last_good_step();
     rs.time = sim_.last_good_time();
     rs.x_at_build.clear();  // neighbours are rebuilt on restart
     write_checkpoint_of(sim_.last_good(), rs, "last good state");
-    log_->line(fmt::format("the last good state (step {}, t = {}) is in {} and in checkpoints/", sim_.last_good_step(),
+    log(fmt::format("the last good state (step {}, t = {}) is in {} and in checkpoints/", sim_.last_good_step(),
                            sim_.last_good_time(), (out_ / file).string()));
-    write_atomically(out_ / "status", "failed\n");
+    on_root([&] { write_atomically(out_ / "status", "failed\n"); });
     return kExitNumerical;
   }
 
@@ -576,12 +662,12 @@ class RunDriver {
   void write_error(const IoError& ex) {
     progress_.clear();
     try {
-      log_->line(fmt::format("error: {}; continue from the last checkpoint with: rheo run --restart {}", ex.what(),
+      log(fmt::format("error: {}; continue from the last checkpoint with: rheo run --restart {}", ex.what(),
                              out_.string()));
     } catch (const IoError&) {
     }
     try {
-      write_atomically(out_ / "status", "error\n");
+      on_root([&] { write_atomically(out_ / "status", "error\n"); });
     } catch (const IoError&) {
     }
   }
@@ -589,31 +675,42 @@ class RunDriver {
   // The stage timing table and the run's rates and memory.
   void report_summary() {
     const double elapsed = seconds_since(wall_start_);
-    log_->line("");
-    log_->line(fmt::format("{:<24} {:>10} {:>7}", "stage", "seconds", "share"));
+    log("");
+    log(fmt::format("{:<24} {:>10} {:>7}", "stage", "seconds", "share"));
     const double staged = sim_.timers().total();
     for (const auto& [name, sec] : sim_.timers().entries())
-      log_->line(fmt::format("{:<24} {:>10.3f} {:>6.1f}%", name, sec, 100.0 * sec / std::max(staged, 1e-12)));
-    log_->line(fmt::format("{:<24} {:>10.3f}", "total (wall)", elapsed));
-    const double ps = static_cast<double>(st_.step - steps_at_start_) * static_cast<double>(st_.p.n_local);
-    log_->line(fmt::format("{} steps, {} particle-steps, {:.3f} M particle-steps/s, {} frames in {}", st_.step,
+      log(fmt::format("{:<24} {:>10.3f} {:>6.1f}%", name, sec, 100.0 * sec / std::max(staged, 1e-12)));
+    log(fmt::format("{:<24} {:>10.3f}", "total (wall)", elapsed));
+    const double ps = static_cast<double>(st_.step - steps_at_start_) * static_cast<double>(sim_.particles());
+    ExactSum pairs;
+    pairs += sim_.pair_steps();
+    const double pair_steps = comm_.sum(pairs);
+    const double comm_seconds = comm_.max(comm_.seconds());
+    const double sent = static_cast<double>(comm_.sum(static_cast<std::int64_t>(comm_.bytes_sent())));
+    log(fmt::format("{} steps, {} particle-steps, {:.3f} M particle-steps/s, {} frames in {}", st_.step,
                            sim_.particle_steps(), ps / std::max(elapsed, 1e-12) / 1e6, prog_.frames,
                            vtu_ ? pvd_.path() : xmf_.path()));
     if (sim_.uses_neighbors() && st_.step > steps_at_start_)
-      log_->line(fmt::format("{:.3f} M pair interactions/s ({:.1f} neighbours per particle)",
-                             sim_.pair_steps() / std::max(elapsed, 1e-12) / 1e6, sim_.pair_steps() / std::max(ps, 1.0)));
+      log(fmt::format("{:.3f} M pair interactions/s ({:.1f} neighbours per particle)",
+                             pair_steps / std::max(elapsed, 1e-12) / 1e6, pair_steps / std::max(ps, 1.0)));
+    if (comm_.size() > 1)
+      log(fmt::format("{} ranks: communication {:.3f} s on the busiest rank ({:.1f}% of the wall time), {:.1f} MB sent "
+                      "({:.0f} B per step), bricks placed {} times",
+                      comm_.size(), comm_seconds, 100.0 * comm_seconds / std::max(elapsed, 1e-12), sent / 1e6,
+                      sent / std::max<double>(1.0, static_cast<double>(st_.step - steps_at_start_)), sim_.rebalances()));
     if (sim_.uses_neighbors() && st_.step > 0)
-      log_->line(fmt::format("neighbour lists built {} times in {} steps (a build every {:.1f} steps)",
+      log(fmt::format("neighbour lists built {} times in {} steps (a build every {:.1f} steps)",
                              sim_.neighbor_builds(), st_.step,
                              static_cast<double>(st_.step) / std::max(sim_.neighbor_builds(), 1)));
     const double peak = peak_memory_mb();
-    log_->line(fmt::format("peak memory {:.1f} MB ({:.0f} B per particle)", peak,
+    log(fmt::format("peak memory {:.1f} MB ({:.0f} B per particle)", peak,
                            peak * 1e6 / std::max<double>(1.0, static_cast<double>(st_.p.n_local))));
   }
 
   const Scene& sc_;
   const RunOptions& opt_;
   const fs::path out_;
+  const Comm& comm_ = Comm::world();
   Simulation& sim_;
   State& st_;
   const Checkpoint* from_;
@@ -699,22 +796,26 @@ int run_scene(const Scene& sc, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const fs::path out(opt.outdir);
   // A folder that a live run holds is refused before anything else, --force or not.
-  RunLock lock;
-  lock.acquire(out, /*create=*/false, kRunHint);
-  prepare_outdir(out, opt.force, /*dry_run=*/true);
+  RunLock lock;  // held by the root rank, which writes
+  on_root([&] {
+    lock.acquire(out, /*create=*/false, kRunHint);
+    prepare_outdir(out, opt.force, /*dry_run=*/true);
+  });
   // Set up before anything is written: input problems that only set-up sees (a particle with
   // more bonds than a list holds) are refused with nothing on disk.
   auto sim = make_simulation(sc);
   sim->setup();
-  lock.acquire(out, /*create=*/true, kRunHint);
-  prepare_outdir(out, opt.force, /*dry_run=*/false);
+  on_root([&] {
+    lock.acquire(out, /*create=*/true, kRunHint);
+    prepare_outdir(out, opt.force, /*dry_run=*/false);
+  });
   return drive(sc, opt, out, *sim, nullptr, "");
 }
 
 int restart_run(const std::string& run_dir, const std::vector<std::string>& overrides, RunOptions opt) {
   // Held before the checkpoints are even read: a live run may be writing the next one.
   RunLock lock;
-  lock.acquire(run_dir, /*create=*/fs::is_directory(run_dir), kRestartHint);
+  on_root([&] { lock.acquire(run_dir, /*create=*/fs::is_directory(run_dir), kRestartHint); });
   const auto files = list_checkpoints(run_dir);
   if (files.empty())
     throw InputError(run_dir + ": error: no checkpoint to restart from (" +

@@ -143,8 +143,8 @@ void RKCorrection::pre_force(State& st) {
   fallbacks_ = compute_rk_coefficients(st.p, volume, st.neighbors, st.kernel, s_);
 }
 
-void RKCorrection::diagnostics(const State&, std::vector<double>& d) const {
-  d.push_back(static_cast<double>(fallbacks_));
+void RKCorrection::diagnostics(const State& st, std::vector<double>& d) const {
+  d.push_back(static_cast<double>(st.comm->sum(static_cast<std::int64_t>(fallbacks_))));
 }
 
 // ---- equation of state -------------------------------------------------------------------
@@ -167,8 +167,10 @@ void Pressure::dt_bounds(const State& st, std::vector<DtBound>& b) const {
     c_max = std::max(c_max, materials_[static_cast<std::size_t>(p.material[i])].c);
     v_max = std::max(v_max, p.v[i].norm());
   }
-  if (c_max + v_max > 0.0)
-    b.push_back({"cfl", cfl_ * st.kernel.smoothing_length() / (c_max + v_max)});
+  c_max = st.comm->max(c_max);
+  v_max = st.comm->max(v_max);
+  b.push_back({"cfl", c_max + v_max > 0.0 ? cfl_ * st.kernel.smoothing_length() / (c_max + v_max)
+                                          : std::numeric_limits<double>::infinity()});
 }
 
 void Pressure::diagnostics(const State& st, std::vector<double>& d) const {
@@ -179,7 +181,7 @@ void Pressure::diagnostics(const State& st, std::vector<double>& d) const {
     const double rho0 = st.rho0(i);
     err = std::max(err, std::abs(p.rho[i] / rho0 - 1.0));
   }
-  d.push_back(err);
+  d.push_back(st.comm->max(err));
 }
 
 // ---- gradients ---------------------------------------------------------------------------
@@ -222,7 +224,7 @@ void Viscosity::dt_bounds(const State& st, std::vector<DtBound>& b) const {
     const double rho = p.rho.empty() ? st.rho0(i) : p.rho[i];
     bound = std::min(bound, c_visc_ * hh * hh * rho / p.eta[i]);
   }
-  if (std::isfinite(bound)) b.push_back({"viscous", bound});
+  b.push_back({"viscous", st.comm->min(bound)});
 }
 
 // ---- momentum and continuity -------------------------------------------------------------

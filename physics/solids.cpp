@@ -46,63 +46,93 @@ BondLaw pair_law(const BondSettings& s, int a, int b) {
 }  // namespace
 
 void Bonds::rebuild_index(const State& st) {
+  // Every copy of each id (the owned particle, its periodic images, another rank's particle in
+  // the halo), chained from first_[id] through next_[k].
   const Particles& p = st.p;
   std::int64_t max_id = -1;
-  for (std::size_t i = 0; i < p.n_local; ++i) max_id = std::max(max_id, p.id[i]);
-  index_of_id_.assign(static_cast<std::size_t>(max_id + 1), -1);
-  for (std::size_t i = 0; i < p.n_local; ++i) index_of_id_[static_cast<std::size_t>(p.id[i])] = static_cast<std::int64_t>(i);
+  for (std::size_t k = 0; k < p.size(); ++k) max_id = std::max(max_id, p.id[k]);
+  first_.assign(static_cast<std::size_t>(max_id + 1), -1);
+  next_.assign(p.size(), -1);
+  for (std::size_t k = p.size(); k-- > 0;) {
+    const auto id = static_cast<std::size_t>(p.id[k]);
+    next_[k] = first_[id];
+    first_[id] = static_cast<std::int64_t>(k);
+  }
 }
 
-Vec Bonds::separation(const State& st, std::size_t i, std::size_t j) const {
-  Vec d = st.p.x[i] - st.p.x[j];
-  for (int a = 0; a < st.domain.dim; ++a)
-    if (st.domain.periodic(a)) {
-      const double L = st.domain.hi[a] - st.domain.lo[a];
-      d[a] -= L * std::round(d[a] / L);
+std::int64_t Bonds::partner(const State& st, std::size_t i, std::int64_t id) const {
+  // The copy of the partner nearest to i, if it is within the support radius: within it, every
+  // rank holds a copy (the halo's reach), so a bond stretched beyond it breaks the same way on
+  // any number of ranks.
+  if (id < 0 || static_cast<std::size_t>(id) >= first_.size()) return -1;
+  const double reach2 = st.kernel.support() * st.kernel.support();
+  std::int64_t best = -1;
+  double best2 = reach2;
+  for (std::int64_t k = first_[static_cast<std::size_t>(id)]; k >= 0; k = next_[static_cast<std::size_t>(k)]) {
+    const double d2 = (st.p.x[i] - st.p.x[static_cast<std::size_t>(k)]).squaredNorm();
+    if (d2 < best2) {
+      best2 = d2;
+      best = k;
     }
-  return d;
+  }
+  return best;
 }
 
 void Bonds::add_bond(Particles& p, std::size_t i, std::size_t j, double r0) const {
-  for (const std::size_t a : {i, j}) {
-    const std::size_t b = a == i ? j : i;
-    BondList& l = p.bonds[a];
-    if (l.find(p.id[b]) >= 0) continue;
-    if (l.count == BondList::kCapacity) {
-      std::ostringstream os;
-      os << "particle id " << p.id[a] << " would need more than " << BondList::kCapacity
-         << " bonds: reduce materials." << s_.material_names[static_cast<std::size_t>(p.material[a])]
-         << ".bond.radius (bonds reach every solid neighbour within it)";
-      throw InputError(os.str());
-    }
-    l.partner[static_cast<std::size_t>(l.count)] = p.id[b];
-    l.rest[static_cast<std::size_t>(l.count)] = r0;
-    ++l.count;
+  // Only i's own list: j's owner adds the other end (the same rule seen from j). The list is
+  // kept in ascending partner id, so its order (and the order of the force sum) depends on
+  // which bonds exist, not on the order in which they were made.
+  BondList& l = p.bonds[i];
+  const std::int64_t id = p.id[j];
+  if (l.find(id) >= 0) return;
+  if (l.count == BondList::kCapacity) {
+    std::ostringstream os;
+    os << "particle id " << p.id[i] << " would need more than " << BondList::kCapacity
+       << " bonds: reduce materials." << s_.material_names[static_cast<std::size_t>(p.material[i])]
+       << ".bond.radius (bonds reach every solid neighbour within it)";
+    throw ParticleInputError(os.str());
+  }
+  int k = l.count;
+  for (; k > 0 && l.partner[static_cast<std::size_t>(k - 1)] > id; --k) {
+    l.partner[static_cast<std::size_t>(k)] = l.partner[static_cast<std::size_t>(k - 1)];
+    l.rest[static_cast<std::size_t>(k)] = l.rest[static_cast<std::size_t>(k - 1)];
+  }
+  l.partner[static_cast<std::size_t>(k)] = id;
+  l.rest[static_cast<std::size_t>(k)] = r0;
+  ++l.count;
+}
+
+void Bonds::remove_bond(BondList& l, int k) {
+  for (int m = k; m + 1 < l.count; ++m) {
+    l.partner[static_cast<std::size_t>(m)] = l.partner[static_cast<std::size_t>(m + 1)];
+    l.rest[static_cast<std::size_t>(m)] = l.rest[static_cast<std::size_t>(m + 1)];
+  }
+  --l.count;
+}
+
+void Bonds::bond_to_neighbours(State& st, std::size_t i, Partners which) const {
+  Particles& p = st.p;
+  const double rb = s_.bond_radius[static_cast<std::size_t>(p.material[i])];
+  if (rb <= 0.0) return;
+  const int body_i = which == Partners::same_body ? s_.initial_body[static_cast<std::size_t>(p.id[i])] : 0;
+  for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+    const std::uint32_t j = st.neighbors.j(i, q);
+    if (p.phase[j] != Phase::solid) continue;
+    if (which == Partners::frozen_now && p.bond_phase[j] == p.phase[j]) continue;
+    if (which == Partners::same_body && s_.initial_body[static_cast<std::size_t>(p.id[j])] != body_i) continue;
+    const double r = (p.x[i] - p.x[j]).norm();
+    if (r <= std::min(rb, s_.bond_radius[static_cast<std::size_t>(p.material[j])])) add_bond(p, i, j, r);
   }
 }
 
 void Bonds::bond_initial_bodies(State& st) {
+  // Every solid particle bonds to the solid neighbours of its own body within both bond radii
+  // (each end adds its own side; the ends see the same distance).
   Particles& p = st.p;
-  rebuild_index(st);
-  for (std::size_t i = 0; i < p.n_local; ++i) {
-    if (p.phase[i] != Phase::solid) continue;
-    const int body_i = s_.initial_body[static_cast<std::size_t>(p.id[i])];
-    const double rb = s_.bond_radius[static_cast<std::size_t>(p.material[i])];
-    if (rb <= 0.0) continue;
-    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const auto j = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(p.id[st.neighbors.j(i, q)])]);
-      if (j <= i || p.phase[j] != Phase::solid) continue;
-      if (s_.initial_body[static_cast<std::size_t>(p.id[j])] != body_i) continue;
-      const double r = separation(st, i, j).norm();
-      if (r <= std::min(rb, s_.bond_radius[static_cast<std::size_t>(p.material[j])])) add_bond(p, i, j, r);
-    }
-  }
-  remember_phases(p);
-}
-
-void Bonds::remember_phases(const Particles& p) {
-  last_phase_.assign(index_of_id_.size(), Phase::fluid);
-  for (std::size_t i = 0; i < p.n_local; ++i) last_phase_[static_cast<std::size_t>(p.id[i])] = p.phase[i];
+  for (std::size_t i = 0; i < p.n_local; ++i)
+    if (p.phase[i] == Phase::solid) bond_to_neighbours(st, i, Partners::same_body);
+  for (std::size_t i = 0; i < p.n_local; ++i) p.bond_phase[i] = p.phase[i];
+  st.halo.refresh(p, *st.comm);
 }
 
 void Bonds::save_state(Diagnostics& d) const {
@@ -114,46 +144,33 @@ void Bonds::load_state(const Diagnostics& d) {
     if (key == "broken") broken_ = static_cast<std::size_t>(value);
 }
 
-void Bonds::resume(State& st) {
-  // At a step boundary every phase change has been seen by post_drift: the last phases are
-  // the current ones.
-  rebuild_index(st);
-  remember_phases(st.p);
-}
+void Bonds::resume(State&) {}
 
 void Bonds::post_drift(State& st) {
   if (!s_.thermal_bonding) return;
   Particles& p = st.p;
+  // bond_phase holds every particle's phase as of the last bonding (the halo copies too, from
+  // the last refresh); the refresh brings the halo the phases phase change has just set.
+  st.halo.refresh(p, *st.comm);
   rebuild_index(st);
-  // Serial: a new or deleted bond touches two particles' lists. Events are rare.
+  // Each owned particle updates its own list: a particle that melted drops its bonds, a solid
+  // one drops those to partners that melted, and a particle that froze bonds (stress-free) to
+  // every solid neighbour within both radii, as every solid particle does to a neighbour that
+  // froze. Serial: a bond list may overflow (an input error), and events are rare.
   for (std::size_t i = 0; i < p.n_local; ++i) {
-    const auto id = static_cast<std::size_t>(p.id[i]);
-    const Phase before = last_phase_[id];
-    last_phase_[id] = p.phase[i];
-    if (before == p.phase[i]) continue;
-    if (p.phase[i] == Phase::fluid) {  // melted: delete every bond, on both ends
-      BondList& l = p.bonds[i];
-      for (int k = 0; k < l.count; ++k) {
-        const auto j = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(l.partner[static_cast<std::size_t>(k)])]);
-        BondList& o = p.bonds[j];
-        const int pos = o.find(p.id[i]);
-        if (pos >= 0) {
-          o.partner[static_cast<std::size_t>(pos)] = o.partner[static_cast<std::size_t>(o.count - 1)];
-          o.rest[static_cast<std::size_t>(pos)] = o.rest[static_cast<std::size_t>(o.count - 1)];
-          --o.count;
-        }
-      }
-      l.count = 0;
-    } else {  // froze: bond, stress-free, to every solid neighbour within both bond radii
-      const double rb = s_.bond_radius[static_cast<std::size_t>(p.material[i])];
-      for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-        const auto j = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(p.id[st.neighbors.j(i, q)])]);
-        if (p.phase[j] != Phase::solid) continue;
-        const double r = separation(st, i, j).norm();
-        if (r <= std::min(rb, s_.bond_radius[static_cast<std::size_t>(p.material[j])])) add_bond(p, i, j, r);
-      }
+    const bool changed = p.bond_phase[i] != p.phase[i];
+    BondList& l = p.bonds[i];
+    if (p.phase[i] == Phase::fluid) {
+      if (changed) l.count = 0;
+      continue;
     }
+    for (int k = l.count; k-- > 0;) {
+      const std::int64_t j = partner(st, i, l.partner[static_cast<std::size_t>(k)]);
+      if (j >= 0 && p.phase[static_cast<std::size_t>(j)] == Phase::fluid) remove_bond(l, k);
+    }
+    bond_to_neighbours(st, i, changed ? Partners::every_solid : Partners::frozen_now);
   }
+  for (std::size_t i = 0; i < p.n_local; ++i) p.bond_phase[i] = p.phase[i];
 }
 
 void Bonds::force(State& st) {
@@ -167,14 +184,14 @@ void Bonds::force(State& st) {
     Vec F = Vec::Zero();
     for (int k = 0; k < l.count;) {
       const auto kk = static_cast<std::size_t>(k);
-      const auto j = static_cast<std::size_t>(index_of_id_[static_cast<std::size_t>(l.partner[kk])]);
-      const Vec d = separation(st, i, j);
+      const std::int64_t jj = partner(st, i, l.partner[kk]);
+      const auto j = static_cast<std::size_t>(jj);
+      const Vec d = jj >= 0 ? Vec(p.x[i] - p.x[j]) : Vec::Zero();
       const double r = d.norm();
-      const BondLaw law = pair_law(s_, p.material[i], p.material[j]);
-      if (law.breaks(r, l.rest[kk])) {  // for good: both ends see the same strain
-        l.partner[kk] = l.partner[static_cast<std::size_t>(l.count - 1)];
-        l.rest[kk] = l.rest[static_cast<std::size_t>(l.count - 1)];
-        --l.count;
+      const BondLaw law = pair_law(s_, p.material[i], jj >= 0 ? p.material[j] : p.material[i]);
+      // For good (both ends see the same strain); a partner beyond the support radius too.
+      if (jj < 0 || law.breaks(r, l.rest[kk])) {
+        remove_bond(l, k);
         ++broken;
         continue;
       }
@@ -197,29 +214,29 @@ void Bonds::dt_bounds(const State& st, std::vector<DtBound>& b) const {
     if (l.normalised) k /= std::max(1e-300, p.bonds[i].rest[0]);
     if (k > 0.0) bound = std::min(bound, c_spring * std::sqrt(p.m[i] / k));
   }
-  if (std::isfinite(bound)) b.push_back({"bonds", bound});
+  b.push_back({"bonds", st.comm->min(bound)});
 }
 
 void Bonds::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
-  std::vector<std::int64_t> index(index_of_id_.size(), -1);
-  for (std::size_t i = 0; i < p.n_local; ++i) index[static_cast<std::size_t>(p.id[i])] = static_cast<std::int64_t>(i);
-  double energy = 0.0;
+  ExactSum energy;
   std::size_t count = 0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
     const BondList& l = p.bonds[i];
     for (int k = 0; k < l.count; ++k) {
       const std::int64_t pid = l.partner[static_cast<std::size_t>(k)];
       if (pid < p.id[i]) continue;  // each bond once
-      const auto j = static_cast<std::size_t>(index[static_cast<std::size_t>(pid)]);
-      const double r = separation(st, i, j).norm();
-      energy += pair_law(s_, p.material[i], p.material[j]).energy(r, l.rest[static_cast<std::size_t>(k)]);
       ++count;
+      const std::int64_t j = partner(st, i, pid);
+      if (j < 0) continue;  // breaks at the next force pass
+      const double r = (p.x[i] - p.x[static_cast<std::size_t>(j)]).norm();
+      energy += pair_law(s_, p.material[i], p.material[static_cast<std::size_t>(j)]).energy(r, l.rest[static_cast<std::size_t>(k)]);
     }
   }
-  d.push_back(static_cast<double>(count));
-  d.push_back(energy);
-  d.push_back(static_cast<double>(broken_ / 2));
+  const Comm& comm = *st.comm;
+  d.push_back(static_cast<double>(comm.sum(static_cast<std::int64_t>(count))));
+  d.push_back(comm.sum(energy));
+  d.push_back(static_cast<double>(comm.sum(static_cast<std::int64_t>(broken_)) / 2));
 }
 
 void SolidContact::force(State& st) {
@@ -249,13 +266,15 @@ void SolidContact::dt_bounds(const State& st, std::vector<DtBound>& b) const {
   double m_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < st.p.n_local; ++i)
     if (st.p.phase[i] == Phase::solid && st.p.motion[i] == Motion::free) m_min = std::min(m_min, st.p.m[i]);
-  if (k_max > 0.0 && std::isfinite(m_min)) b.push_back({"contact", c_spring * std::sqrt(m_min / k_max)});
+  m_min = st.comm->min(m_min);
+  b.push_back({"contact", k_max > 0.0 && std::isfinite(m_min) ? c_spring * std::sqrt(m_min / k_max)
+                                                               : std::numeric_limits<double>::infinity()});
 }
 
 void SolidContact::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
   const bool bonded = !p.bonds.empty();
-  double energy = 0.0;
+  ExactSum energy;
   for (std::size_t i = 0; i < p.n_local; ++i) {
     if (p.phase[i] != Phase::solid) continue;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
@@ -265,7 +284,7 @@ void SolidContact::diagnostics(const State& st, std::vector<double>& d) const {
       energy += t_.at(p.material[i], p.material[j]).energy((p.x[i] - p.x[j]).norm());
     }
   }
-  d.push_back(energy);
+  d.push_back(st.comm->sum(energy));
 }
 
 // ---- declarations ------------------------------------------------------------------------
@@ -302,7 +321,8 @@ EffectSpec bonds_spec() {
   s.summary = "Bond springs between solid particles, with breaking; parameters from each material's `bond` map. "
               "See [solid effects](#solid-effects). No options.";
   s.stages = kPostDrift | kForce;
-  s.allocates = {Field::bonds};
+  s.allocates = {Field::bonds, Field::bond_phase};
+  s.reads_from_neighbours = {Field::bond_phase};
   s.pair_sums = true;
   s.dt_bounds = {"bonds"};
   s.columns = {{"bonds", "", "bonds held (each counted once)"},

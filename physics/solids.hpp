@@ -71,7 +71,10 @@ class Bonds final : public Effect {
   explicit Bonds(BondSettings s) : s_(std::move(s)) {}
   std::string name() const override { return "bonds"; }
   unsigned stages() const override { return kPostDrift | kForce; }
-  void allocate(Particles& p) const override { p.allocate(Field::bonds); }
+  void allocate(Particles& p) const override {
+    p.allocate(Field::bonds);
+    p.allocate(Field::bond_phase);
+  }
   void post_drift(State& st) override;  // phase-driven creation and deletion, after phase change
   void force(State& st) override;
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
@@ -81,18 +84,23 @@ class Bonds final : public Effect {
   void initialize(State& st) override { bond_initial_bodies(st); }
   void save_state(Diagnostics& d) const override;
   void load_state(const Diagnostics& d) override;
-  void resume(State& st) override;  // bonds come from the checkpoint; only the index is rebuilt
+  void resume(State& st) override;  // bonds and bond phases come from the checkpoint
 
   double c_spring = 0.1;
 
  private:
   void rebuild_index(const State& st);
-  void remember_phases(const Particles& p);
-  Vec separation(const State& st, std::size_t i, std::size_t j) const;  // minimum image
+  // The index of the copy of particle `id` nearest to owned particle i within the support
+  // radius, or -1 (rebuild_index first).
+  std::int64_t partner(const State& st, std::size_t i, std::int64_t id) const;
   void add_bond(Particles& p, std::size_t i, std::size_t j, double r0) const;
+  static void remove_bond(BondList& l, int k);
+  // Adds to i's list the solid neighbours within both bond radii: of i's initial body (at
+  // setup), every one (i froze), or those that froze this step.
+  enum class Partners { same_body, every_solid, frozen_now };
+  void bond_to_neighbours(State& st, std::size_t i, Partners which) const;
   BondSettings s_;
-  std::vector<std::int64_t> index_of_id_;
-  std::vector<Phase> last_phase_;  // by id, to see what froze or melted this step
+  std::vector<std::int64_t> first_, next_;  // copies of each id (rebuild_index)
   std::size_t broken_ = 0;
 };
 

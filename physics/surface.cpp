@@ -67,8 +67,8 @@ void SurfaceDetection::diagnostics(const State& st, std::vector<double>& d) cons
     surface += p.surface[i] == SurfaceClass::surface;
     splash += p.surface[i] == SurfaceClass::splash;
   }
-  d.push_back(static_cast<double>(surface));
-  d.push_back(static_cast<double>(splash));
+  d.push_back(static_cast<double>(st.comm->sum(static_cast<std::int64_t>(surface))));
+  d.push_back(static_cast<double>(st.comm->sum(static_cast<std::int64_t>(splash))));
 }
 
 // ---- declaration -------------------------------------------------------------------------

@@ -43,18 +43,19 @@ void HeatConduction::dt_bounds(const State& st, std::vector<DtBound>& b) const {
     const double rho = p.rho.empty() ? st.rho0(i) : p.rho[i];
     bound = std::min(bound, c_heat_ * hh * hh * rho * t.specific_heat / t.conductivity);
   }
-  if (std::isfinite(bound)) b.push_back({"conduction", bound});
+  b.push_back({"conduction", st.comm->min(bound)});
 }
 
 void HeatConduction::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
-  double energy = 0.0, t_max = -std::numeric_limits<double>::infinity();
+  ExactSum energy;
+  double t_max = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.n_local; ++i) {
     energy += p.m[i] * p.e[i];
     t_max = std::max(t_max, law(p, i).temperature(p.e[i]));
   }
-  d.push_back(energy);
-  d.push_back(t_max);
+  d.push_back(st.comm->sum(energy));
+  d.push_back(st.comm->max(t_max));
 }
 
 int PhaseChange::update(State& st, std::size_t i) const {
@@ -91,17 +92,19 @@ void PhaseChange::post_drift(State& st) {
 
 void PhaseChange::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
-  double solid_mass = 0.0, mass = 0.0, liquid = 0.0;
+  ExactSum solid_sum, mass_sum, liquid_sum;
   for (std::size_t i = 0; i < p.n_local; ++i) {
     if (p.motion[i] != Motion::free) continue;
-    mass += p.m[i];
-    if (p.phase[i] == Phase::solid) solid_mass += p.m[i];
-    liquid += p.m[i] * law(p, i).liquid_fraction(p.e[i]);
+    mass_sum += p.m[i];
+    if (p.phase[i] == Phase::solid) solid_sum += p.m[i];
+    liquid_sum += p.m[i] * law(p, i).liquid_fraction(p.e[i]);
   }
+  const Comm& comm = *st.comm;
+  const double mass = comm.sum(mass_sum), solid_mass = comm.sum(solid_sum);
   d.push_back(mass > 0.0 ? solid_mass / mass : 0.0);
-  d.push_back(liquid);
-  d.push_back(static_cast<double>(froze_));
-  d.push_back(static_cast<double>(melted_));
+  d.push_back(comm.sum(liquid_sum));
+  d.push_back(static_cast<double>(comm.sum(static_cast<std::int64_t>(froze_))));
+  d.push_back(static_cast<double>(comm.sum(static_cast<std::int64_t>(melted_))));
 }
 
 void PhaseChange::save_state(Diagnostics& d) const {

@@ -6,8 +6,12 @@
 # long forms of the round-trip (label scenes_long), kill -9 (label kill_long) and fuzzer
 # (label fuzz_long, tests/fuzz/README.md) tests are left out: ctest -L validation_open,
 # ctest -L kill_long, ctest -L fuzz_long.
+# The MPI build (build-mpi, scripts/setup_mpi.sh) is built too, and the tests labelled mpi
+# compare its runs on 1 to 4 ranks with the serial build's.
 # Usage: scripts/test.sh [extra ctest arguments]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
+"$here/scripts/setup_mpi.sh"
+cmake -S "$here" -B "$here/build" -DRHEO_MPI_RHEO="$here/build-mpi/rheo" >/dev/null
 ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark|scenes_long|kill_long|fuzz_long' "$@"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 #include "solver/dim.hpp"
@@ -21,39 +22,94 @@ void Domain::wrap(Vec& x) const {
   }
 }
 
-void Halo::build(Particles& p, const Domain& domain, double cutoff) {
+void Halo::build(Particles& p, const Domain& domain, double cutoff, const Decomposition& dec, const Comm& comm) {
   p.drop_halo();
   for (std::size_t i = 0; i < p.n_local; ++i) domain.wrap(p.x[i]);
-  src_.clear();
+  sends_.clear();
   shift_.clear();
-  bool any_periodic = false;
-  for (int a = 0; a < domain.dim; ++a) any_periodic = any_periodic || domain.periodic(a);
-  if (!any_periodic) return;
-  // Axis by axis, images of images included, so edges and corners get their copies.
-  std::vector<Vec> pos(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_local));
-  std::vector<std::size_t> origin(p.n_local);
-  std::iota(origin.begin(), origin.end(), std::size_t{0});
-  std::vector<Vec> offs(p.n_local, Vec::Zero());
+  const Vec lo = dec.lo(domain), hi = dec.hi(domain);
   for (int a = 0; a < domain.dim; ++a) {
-    if (!domain.periodic(a)) continue;
-    const double L = domain.hi[a] - domain.lo[a];
-    const std::size_t n = pos.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      Vec s = Vec::Zero();
-      if (pos[k][a] < domain.lo[a] + cutoff) {
-        s[a] = L;
-        pos.push_back(pos[k] + s); origin.push_back(origin[k]); offs.push_back(offs[k] + s);
-        src_.push_back(origin[k]); shift_.push_back(offs[k] + s);
+    if (!domain.periodic(a) && !dec.split(a)) continue;
+    const std::size_t n = p.size();  // owned and the copies of earlier axes
+    for (const int dir : {-1, +1}) {
+      Send s;
+      s.to = dec.neighbour(a, dir, domain);
+      s.from = dec.neighbour(a, -dir, domain);
+      if (s.to >= 0) {
+        if (dec.at_face(a, dir)) s.shift[a] = dir < 0 ? domain.length()[a] : -domain.length()[a];
+        for (std::size_t k = 0; k < n; ++k)
+          if (dir < 0 ? p.x[k][a] < lo[a] + cutoff : p.x[k][a] >= hi[a] - cutoff) s.idx.push_back(k);
       }
-      if (pos[k][a] >= domain.hi[a] - cutoff) {
-        s = Vec::Zero();
-        s[a] = -L;
-        pos.push_back(pos[k] + s); origin.push_back(origin[k]); offs.push_back(offs[k] + s);
-        src_.push_back(origin[k]); shift_.push_back(offs[k] + s);
+      // The message: the count, the particles, then the sums of their shifts.
+      std::vector<char> out(sizeof(std::uint64_t));
+      const std::uint64_t count = s.idx.size();
+      std::memcpy(out.data(), &count, sizeof count);
+      p.pack(s.idx, out, true, kAllFields, s.shift);
+      for (const std::size_t k : s.idx) {
+        const Vec total = (k < p.n_local ? Vec(Vec::Zero()) : shift_[k - p.n_local]) + s.shift;
+        const std::size_t at = out.size();
+        out.resize(at + sizeof(Vec));
+        std::memcpy(out.data() + at, static_cast<const void*>(&total), sizeof(Vec));
       }
+      std::vector<char> in;
+      comm.exchange(out, s.to, in, s.from);
+      s.recv_at = p.size();
+      if (!in.empty()) {
+        std::memcpy(&s.recv_count, in.data(), sizeof(std::uint64_t));
+        const std::size_t read = sizeof(std::uint64_t) + p.unpack(in.data() + sizeof(std::uint64_t), s.recv_count, p.size(), true, kAllFields);
+        for (std::size_t g = 0; g < s.recv_count; ++g) {
+          Vec total;
+          std::memcpy(static_cast<void*>(&total), in.data() + read + g * sizeof(Vec), sizeof(Vec));
+          shift_.push_back(total);
+        }
+      }
+      sends_.push_back(std::move(s));
     }
   }
-  p.copy_to_halo(src_, shift_);
+}
+
+void Halo::refresh(Particles& p, const Comm& comm) const {
+  for (const Send& s : sends_) {
+    if (s.to == comm.rank() && s.from == comm.rank()) {
+      // A periodic image of this rank's own particles: copied in place.
+      const auto n = static_cast<std::ptrdiff_t>(s.idx.size());
+      p.for_each_selected(false, fields_, [&](auto& f) {
+        using Value = typename std::decay_t<decltype(f)>::value_type;
+        if constexpr (std::is_same_v<Value, Vec>) {
+          if (&f == &p.x) {
+            for (std::ptrdiff_t g = 0; g < n; ++g) {
+              Vec y = f[s.idx[static_cast<std::size_t>(g)]];
+              for (int c = 0; c < 3; ++c)
+                if (s.shift[c] != 0.0) y[c] += s.shift[c];
+              f[s.recv_at + static_cast<std::size_t>(g)] = y;
+            }
+            return;
+          }
+        }
+#pragma omp parallel for schedule(static) if (n > 4096)
+        for (std::ptrdiff_t g = 0; g < n; ++g) f[s.recv_at + static_cast<std::size_t>(g)] = f[s.idx[static_cast<std::size_t>(g)]];
+      });
+      continue;
+    }
+    std::vector<char> out, in;
+    p.pack(s.idx, out, false, fields_, s.shift);
+    comm.exchange(out, s.to, in, s.from);
+    if (s.recv_count > 0) p.unpack(in.data(), s.recv_count, s.recv_at, false, fields_);
+  }
+}
+
+std::vector<std::uint64_t> Halo::order_keys(const Particles& p) const {
+  std::vector<std::uint64_t> key(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    unsigned image = 13;  // no shift: (0 + 1) (1 + 3 + 9)
+    if (k >= p.n_local) {
+      const Vec& s = shift_[k - p.n_local];
+      image = 0;
+      for (int a = 2; a >= 0; --a) image = image * 3 + (s[a] > 0.0 ? 2u : s[a] < 0.0 ? 0u : 1u);
+    }
+    key[k] = static_cast<std::uint64_t>(p.id[k]) * 27u + image;
+  }
+  return key;
 }
 
 namespace {
@@ -180,6 +236,9 @@ void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std:
     }
   };
 
+  const bool keyed = key_.size() == p.size();
+  const std::uint64_t* key = key_.data();
+  auto by_key = [key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; };
   cand_offset_.assign(n + 1, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -202,10 +261,13 @@ void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std:
         buf[c] = j;
         c += inside;
       });
-      // Ascending j. Right after a reorder the cells come out in ascending order already
-      // (owned particles cell-ordered, cells visited in ascending index), except with halo images.
+      // Ascending key (or j without keys).
       const auto last = buf.begin() + static_cast<std::ptrdiff_t>(c);
-      if (!std::is_sorted(buf.begin(), last)) std::sort(buf.begin(), last);
+      if (keyed) {
+        if (!std::is_sorted(buf.begin(), last, by_key)) std::sort(buf.begin(), last, by_key);
+      } else if (!std::is_sorted(buf.begin(), last)) {
+        std::sort(buf.begin(), last);
+      }
       std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(c),
                 cand_j_.begin() + static_cast<std::ptrdiff_t>(cand_offset_[i]));
     }

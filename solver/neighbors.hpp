@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "solver/comm.hpp"
+#include "solver/decomposition.hpp"
 #include "solver/particles.hpp"
 
 namespace rheo {
@@ -30,22 +32,42 @@ struct Domain {
   void wrap(Vec& x) const;
 };
 
+// The copies of other particles that owned particles read as neighbours, stored after the
+// owned ones: periodic images, and the particles of the bricks beside this rank's. Built axis
+// by axis (the copies made along earlier axes are sent on along later ones, so edges and
+// corners get theirs): along each axis that is periodic or split, every particle within the
+// cutoff of the brick's low face goes to the rank below (itself, when the axis is not split),
+// shifted by +L across the periodic seam, and likewise for the high face. Each copy carries the
+// sum of its shifts, and the list orders pairs by (id, shift) (order_keys), so that the sums
+// over a particle's neighbours do not depend on which rank, or which index, holds them.
 class Halo {
  public:
   // Wraps owned particles into the box and rebuilds the halo copies for the given cutoff.
-  void build(Particles& p, const Domain& domain, double cutoff);
+  // Collective when the domain is split.
+  void build(Particles& p, const Domain& domain, double cutoff, const Decomposition& dec = Decomposition{},
+             const Comm& comm = Comm::world());
   // Copies the current values of the core fields and of the halo fields (set_fields) from the
-  // owned sources into their halo copies.
-  void refresh(Particles& p) const { p.refresh_halo(src_, shift_, fields_); }
+  // sources into their copies. Collective when the domain is split.
+  void refresh(Particles& p, const Comm& comm = Comm::world()) const;
   // The optional fields that neighbours are read for (field_bit mask; default every field):
   // the union of what the scene's effects declare they read from neighbours.
   void set_fields(std::uint32_t fields) { fields_ = fields; }
   std::uint32_t fields() const { return fields_; }
-  std::size_t size() const { return src_.size(); }
-  const std::vector<std::size_t>& sources() const { return src_; }
+  std::size_t size() const { return shift_.size(); }
+  // The sum of the periodic shifts of halo entry g (particle n_local + g).
+  const Vec& shift(std::size_t g) const { return shift_[g]; }
+  // A key per particle (owned and halo) that orders pairs the same way on any partition:
+  // id and which periodic image (27 per id).
+  std::vector<std::uint64_t> order_keys(const Particles& p) const;
 
  private:
-  std::vector<std::size_t> src_;
+  struct Send {
+    int to = -1, from = -1;        // ranks (this one for a periodic axis that is not split)
+    std::vector<std::size_t> idx;  // what goes (owned particles and earlier copies)
+    Vec shift = Vec::Zero();       // added to their positions
+    std::size_t recv_at = 0, recv_count = 0;  // where what comes back is stored
+  };
+  std::vector<Send> sends_;
   std::vector<Vec> shift_;
   std::uint32_t fields_ = kAllFields;
 };
@@ -55,9 +77,10 @@ class Halo {
 // place: the pairs now within the support first, the rest after them, each part in ascending j.
 // The pairs of i are slots begin(i) .. end(i) - 1, packed (one slot per pair, not per
 // candidate), and slot q's neighbour is js(i)[q]: the pair list is not a second copy of the j
-// indices (4 bytes a pair). The order is ascending j, a function of the positions alone, so the sums
-// built from it depend neither on the thread count nor on the history of refilters (a restart
-// rebuilds the same lists).
+// indices (4 bytes a pair). The order is ascending key (set_order: particle id and periodic
+// image), a function of the particles alone, so the sums built from it depend neither on the
+// thread count, nor on the rank count, nor on how particles are stored, nor on the history of
+// refilters (a restart rebuilds the same lists).
 class NeighborList {
  public:
   // Builds the candidate list within `cutoff` (support + skin) and the list within `support`.
@@ -75,6 +98,10 @@ class NeighborList {
   void compact(const Particles& p, double support, F&& f);
   // Single-radius build (no skin), for tests and tools.
   void build(const Particles& p, double cutoff) { build(p, cutoff, cutoff); }
+  // The order of each particle's pairs: ascending key[j] (one key per particle, owned and
+  // halo; Halo::order_keys), set before a build and valid until the next. Without keys (tests
+  // and tools): ascending j.
+  void set_order(std::vector<std::uint64_t> key) { key_ = std::move(key); }
 
   std::size_t begin(std::size_t i) const { return offset_[i]; }
   std::size_t end(std::size_t i) const { return offset_[i + 1]; }
@@ -162,6 +189,7 @@ class NeighborList {
   std::vector<float> factor_;
   std::vector<double> value_;
   std::vector<std::uint8_t> skip_rows_;
+  std::vector<std::uint64_t> key_;
   bool keep_values_ = false, values_ready_ = false;
   std::uint64_t version_ = 0, refiltered_from_ = 0;
   bool fresh_ = false;  // candidates built, not refiltered yet
@@ -227,6 +255,9 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
     else std::vector<double>().swap(value_);
   }
   const bool skipping = values && skip_rows_.size() == n;
+  const bool keyed = key_.size() == p.size();
+  const std::uint64_t* key = key_.data();
+  auto by_key = [key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; };
 #pragma omp parallel
   {
     std::vector<std::uint32_t> all, out;
@@ -242,7 +273,8 @@ void NeighborList::compact_dim(const Particles& p, double support, F& f) {
         // The slice is two ascending runs (the last refilter's pairs, then the rest): merged,
         // it is the ascending candidate list of the build, partitioned anew into the slice.
         all.resize(m);
-        std::merge(cand, cand + kept, cand + kept, cand + m, all.begin());
+        if (keyed) std::merge(cand, cand + kept, cand + kept, cand + m, all.begin(), by_key);
+        else std::merge(cand, cand + kept, cand + kept, cand + m, all.begin());
         out.resize(m);
         r2.resize(m);
         kept = 0;

@@ -1,6 +1,7 @@
 #include "solver/particles.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <type_traits>
 
 namespace rheo {
@@ -21,6 +22,7 @@ bool Particles::has(Field f) const {
     case Field::rk: return rk.capacity() > 0;
     case Field::thermal: return e.capacity() > 0;
     case Field::bonds: return bonds.capacity() > 0;
+    case Field::bond_phase: return bond_phase.capacity() > 0;
   }
   return false;
 }
@@ -39,6 +41,7 @@ const char* field_name(Field f) {
     case Field::rk: return "rk (coefficients, fallback)";
     case Field::thermal: return "thermal (e, de, T, hold_T)";
     case Field::bonds: return "bonds";
+    case Field::bond_phase: return "bond_phase";
   }
   return "?";
 }
@@ -83,6 +86,7 @@ void Particles::allocate(Field f) {
       alloc(e, n, 0.0); alloc(de, n, 0.0); alloc(T, n, 0.0); alloc(hold_T, n, std::uint8_t{0});
       break;
     case Field::bonds: alloc(bonds, n, BondList{}); break;
+    case Field::bond_phase: alloc(bond_phase, n, Phase::fluid); break;
   }
 }
 
@@ -162,19 +166,60 @@ void Particles::reorder(const std::vector<std::size_t>& order) {
   });
 }
 
-void Particles::keep_owned(const std::vector<std::size_t>& keep) {
+void Particles::take_owned(const std::vector<std::size_t>& keep) {
   drop_halo();
-  std::vector<std::int64_t> gone;
-  for (std::size_t i = 0, k = 0; i < n_local; ++i) {
-    if (k < keep.size() && keep[k] == i) ++k;
-    else gone.push_back(id[i]);
-  }
   for_each_field([&](const char*, auto& f) {
     if (f.empty()) return;
     for (std::size_t k = 0; k < keep.size(); ++k) f[k] = f[keep[k]];
     f.resize(keep.size());
   });
   n_local = keep.size();
+}
+
+void Particles::pack(const std::vector<std::size_t>& idx, std::vector<char>& out, bool all, std::uint32_t fields,
+                     const Vec& by) const {
+  auto& self = const_cast<Particles&>(*this);  // for_each_selected is non-const; only read
+  self.for_each_selected(all, fields, [&](auto& f) {
+    // Every field's values are plain data (numbers, fixed-size Eigen matrices, fixed arrays).
+    using Value = typename std::decay_t<decltype(f)>::value_type;
+    const std::size_t at = out.size();
+    out.resize(at + idx.size() * sizeof(Value));
+    char* to = out.data() + at;
+    if constexpr (std::is_same_v<Value, Vec>) {
+      if (&f == &x) {
+        for (std::size_t k = 0; k < idx.size(); ++k) {
+          Vec y = f[idx[k]];
+          for (int c = 0; c < 3; ++c)
+            if (by[c] != 0.0) y[c] += by[c];
+          std::memcpy(to + k * sizeof(Value), static_cast<const void*>(&y), sizeof(Value));
+        }
+        return;
+      }
+    }
+    for (std::size_t k = 0; k < idx.size(); ++k)
+      std::memcpy(to + k * sizeof(Value), static_cast<const void*>(&f[idx[k]]), sizeof(Value));
+  });
+}
+
+std::size_t Particles::unpack(const char* in, std::size_t count, std::size_t at, bool all, std::uint32_t fields) {
+  std::size_t read = 0;
+  const bool append = at == size();
+  for_each_selected(all, fields, [&](auto& f) {
+    using Value = typename std::decay_t<decltype(f)>::value_type;
+    if (append || f.size() < at + count) f.resize(at + count);
+    std::memcpy(static_cast<void*>(f.data() + at), in + read, count * sizeof(Value));
+    read += count * sizeof(Value);
+  });
+  return read;
+}
+
+void Particles::keep_owned(const std::vector<std::size_t>& keep) {
+  std::vector<std::int64_t> gone;
+  for (std::size_t i = 0, k = 0; i < n_local; ++i) {
+    if (k < keep.size() && keep[k] == i) ++k;
+    else gone.push_back(id[i]);
+  }
+  take_owned(keep);
   if (bonds.empty()) return;
   std::sort(gone.begin(), gone.end());
   for (BondList& l : bonds)

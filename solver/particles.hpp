@@ -30,6 +30,7 @@ enum class Field {
   rk,             // reproducing-kernel coefficients and fallback marks
   thermal,        // specific energy e, its rate de, temperature T, held-temperature marks
   bonds,          // bond lists (partner ids and rest lengths)
+  bond_phase,     // the phase each particle's bonds were last updated for (what froze or melted)
 };
 
 // The field's name in declarations and help texts.
@@ -87,6 +88,7 @@ struct Particles {
   std::vector<double> e, de, T;
   std::vector<std::uint8_t> hold_T;  // 1: energy held fixed (a fixed-temperature boundary)
   std::vector<BondList> bonds;
+  std::vector<Phase> bond_phase;
 
   std::size_t size() const { return x.size(); }
   bool has(Field f) const;
@@ -102,6 +104,22 @@ struct Particles {
     visit("surface", surface); visit("coordination", coordination); visit("shift", shift);
     visit("chi", chi); visit("rk", rk); visit("rk_fallback", rk_fallback);
     visit("e", e); visit("de", de); visit("T", T); visit("hold_T", hold_T); visit("bonds", bonds);
+    visit("bond_phase", bond_phase);
+  }
+
+  // Visits the fields that pack() selects, as (vector&).
+  template <class Visitor>
+  void for_each_selected(bool all, std::uint32_t fields, Visitor&& visit) {
+    if (all) {
+      for_each_field([&](const char*, auto& f) {
+        if (f.capacity() > 0) visit(f);
+      });
+      return;
+    }
+    visit(x); visit(v); visit(a); visit(m); visit(id); visit(material); visit(phase); visit(motion);
+    for_each_optional_field([&](Field field, auto& f) {
+      if (field != Field::rk && (fields & field_bit(field)) && f.capacity() > 0) visit(f);
+    });
   }
 
   // Visits every optional field vector with the Field it belongs to: (Field, vector&). The
@@ -114,7 +132,7 @@ struct Particles {
     visit(Field::coordination, coordination); visit(Field::shifting, shift); visit(Field::interface, chi);
     visit(Field::rk, rk); visit(Field::rk, rk_fallback);
     visit(Field::thermal, e); visit(Field::thermal, de); visit(Field::thermal, T); visit(Field::thermal, hold_T);
-    visit(Field::bonds, bonds);
+    visit(Field::bonds, bonds); visit(Field::bond_phase, bond_phase);
   }
 
   // Appends one owned particle with core fields set; optional fields get zero/default values.
@@ -138,6 +156,22 @@ struct Particles {
   // particles only).
   void refresh_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by,
                     std::uint32_t fields = kAllFields);
+
+  // Removes the owned particles not in keep (ascending indices), keeping the order of the rest;
+  // bonds are left as they are (the particles removed live on, on another rank). The halo is
+  // dropped.
+  void take_owned(const std::vector<std::size_t>& keep);
+
+  // Messages between ranks (and halo copies within one): the values of particles idx, in that
+  // order, field by field, appended to out. `all`: every allocated field (a halo build, a
+  // migration); otherwise the core fields and the optional fields in `fields` but the RK
+  // coefficients (a halo refresh). Positions get `shift` added (components that are zero are
+  // not added, so a position is copied bit for bit, sign of zero included).
+  void pack(const std::vector<std::size_t>& idx, std::vector<char>& out, bool all, std::uint32_t fields,
+            const Vec& shift) const;
+  // The reverse of pack: `count` particles from `in`, written to entries at .. at + count - 1,
+  // which are appended when at == size(). Returns the bytes read.
+  std::size_t unpack(const char* in, std::size_t count, std::size_t at, bool all, std::uint32_t fields);
 
   // Bytes held by all field vectors (capacity), for memory reports and allocation tests.
   std::size_t bytes() const;

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -80,9 +81,7 @@ bool Simulation::remove_lost_particles() {
   return true;
 }
 
-void Simulation::refresh_halo() {
-  if (st_.halo.size() > 0) st_.halo.refresh(st_.p);
-}
+void Simulation::refresh_halo() { st_.halo.refresh(st_.p, *st_.comm); }
 
 void Simulation::rebuild_neighbors(bool force) {
   ScopedTimer t(timers_, "neighbors");
@@ -96,11 +95,13 @@ void Simulation::rebuild_neighbors(bool force) {
   // moved half the skin since the build (two particles closing in then cover the whole skin);
   // every step the list the effects see is refiltered to the pairs within h.
   const double skin = numerics_.neighbor_skin * h;
+  const Comm& comm = *st_.comm;
   if (!force && skin > 0.0 && x_at_build_.size() == p.n_local) {
     double max2 = 0.0;
     const auto n = static_cast<std::ptrdiff_t>(p.n_local);
 #pragma omp parallel for schedule(static) reduction(max : max2)
     for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, (p.x[i] - x_at_build_[i]).squaredNorm());
+    max2 = comm.max(max2);  // every rank rebuilds at the same step
     if (4.0 * max2 < skin * skin) {
       refresh_halo();  // same images, current positions and fields
       // The pairs within the support now, from the candidates, with their kernel factors.
@@ -109,11 +110,21 @@ void Simulation::rebuild_neighbors(bool force) {
       return;
     }
   }
-  if (numerics_.reorder_every > 0 && builds_ % numerics_.reorder_every == 0) {
-    p.drop_halo();
-    for (std::size_t i = 0; i < p.n_local; ++i) st_.domain.wrap(p.x[i]);
-    p.reorder(NeighborList::cell_order(p, h + skin));
+  p.drop_halo();
+  for (std::size_t i = 0; i < p.n_local; ++i) st_.domain.wrap(p.x[i]);
+  if (comm.size() > 1) {
+    // Particles go to the rank whose brick holds them; the bricks move first when the weighted
+    // counts have drifted apart (or at every build, with a tolerance of 0).
+    Decomposition& dec = st_.decomposition;
+    if (!dec.balanced_once() || dec.imbalance(p, comm) > 1.0 + numerics_.rebalance_tolerance) {
+      dec.balance(p, st_.domain, h + skin, comm);
+      ++rebalances_;
+    }
+    migrate(p, dec, comm);
   }
+  if (numerics_.reorder_every > 0 && builds_ % numerics_.reorder_every == 0)
+    p.reorder(NeighborList::cell_order(p, h + skin));
+  n_global_ = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(p.n_local)));
   ++builds_;
   build_lists();
   st_.mark_neighbourhoods();
@@ -128,7 +139,8 @@ std::function<void(const double*, float*, double*, std::size_t)> Simulation::ker
 void Simulation::build_lists() {
   const double h = st_.kernel.support();
   const double cutoff = h + numerics_.neighbor_skin * h;
-  st_.halo.build(st_.p, st_.domain, cutoff);
+  st_.halo.build(st_.p, st_.domain, cutoff, st_.decomposition, *st_.comm);
+  st_.neighbors.set_order(st_.halo.order_keys(st_.p));
   if (skip_fixed_solid_rows_) {
     // Fixed particles never change phase (PhaseChange moves free ones only): the rows stay
     // those of this order until the next reorder, which is followed by a build.
@@ -176,20 +188,30 @@ void Simulation::resume(const RunState& rs) {
   builds_ = rs.neighbor_builds;
   particle_steps_ = rs.particle_steps;
   active_bound_ = rs.active_bound;
+  const bool exact = rs.x_at_build.size() == p.n_local;
+  const std::vector<std::size_t> mine = distribute();
   if (needs_neighbors_) {
-    // The candidate lists and images are a function of the particle order and the positions at
-    // the last build: rebuilt from those, then refiltered at the current positions, they are
-    // the lists the interrupted run had.
+    // The candidate lists and images are a function of the positions at the last build:
+    // rebuilt from those (on any number of ranks: the pairs are ordered by id), then refiltered
+    // at the current positions, they are the lists the interrupted run had.
     p.drop_halo();
-    const bool exact = rs.x_at_build.size() == p.n_local;
     std::vector<Vec> now(p.x.begin(), p.x.end());
-    if (exact) std::copy(rs.x_at_build.begin(), rs.x_at_build.end(), p.x.begin());
+    if (exact)
+      for (std::size_t k = 0; k < mine.size(); ++k) p.x[k] = rs.x_at_build[mine[k]];
+    const Comm& comm = *st_.comm;
+    if (comm.size() > 1) {
+      const double h = st_.kernel.support();
+      st_.decomposition.balance(p, st_.domain, h + numerics_.neighbor_skin * h, comm);
+      ++rebalances_;
+      migrate(p, st_.decomposition, comm, &now);
+    }
     build_lists();
+    x_at_build_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_local));
     std::copy(now.begin(), now.end(), p.x.begin());
     refresh_halo();
     st_.neighbors.compact(p, st_.kernel.support(), kernel_factors());
     st_.mark_neighbourhoods();
-    x_at_build_ = exact ? rs.x_at_build : std::vector<Vec>(now.begin(), now.end());
+    if (!exact) x_at_build_ = now;
   }
   for (std::size_t k = 0; k < effects_.size(); ++k) {
     if (k < rs.effects.size()) effects_[k]->load_state(rs.effects[k]);
@@ -231,9 +253,13 @@ std::vector<DtBound> Simulation::dt_bounds() const {
 #pragma omp parallel for schedule(static) reduction(max : a_max)
     for (std::ptrdiff_t i = 0; i < n; ++i)
       if (p.motion[i] == Motion::free) a_max = std::max(a_max, p.a[i].norm());
+    a_max = st_.comm->max(a_max);
     if (a_max > 0.0)
       bounds.push_back({"force", time_.c_force * std::sqrt(st_.kernel.smoothing_length() / a_max)});
   }
+  // The effects' bounds are over all ranks already; one that no particle sets is infinite.
+  bounds.erase(std::remove_if(bounds.begin(), bounds.end(), [](const DtBound& b) { return !std::isfinite(b.dt); }),
+               bounds.end());
   return bounds;
 }
 
@@ -260,8 +286,21 @@ void Simulation::choose_dt() {
   st_.dt = dt;
 }
 
+std::vector<std::size_t> Simulation::distribute() {
+  // Every rank starts with every particle (each reads the scene, or the checkpoint); each keeps
+  // a share until the first build places the bricks and moves particles to their owners.
+  const Comm& comm = *st_.comm;
+  n_global_ = st_.p.n_local;
+  std::vector<std::size_t> keep;
+  const auto P = static_cast<std::size_t>(comm.size());
+  for (std::size_t i = static_cast<std::size_t>(comm.rank()); i < st_.p.n_local; i += P) keep.push_back(i);
+  if (P > 1) st_.p.take_owned(keep);
+  return keep;
+}
+
 void Simulation::setup() {
   const double start = omp_get_wtime();
+  distribute();
   rebuild_neighbors(true);
   for (auto& e : effects_) e->initialize(st_);
   compute_forces();
@@ -285,12 +324,13 @@ void Simulation::step() {
       if (thermal && !p.hold_T[i]) p.e[i] += 0.5 * dt * p.de[i];
     });
   }
-  if (!pre_drift_.empty()) {
+  // Each pre-drift effect reads its neighbours' current values, those the one before it
+  // computed included (shifting's density gradient, which continuity reads): the halo is
+  // refreshed before each.
+  for (Effect* e : pre_drift_) {
     refresh_halo();
-    for (Effect* e : pre_drift_) {
-      ScopedTimer t(timers_, e->name());
-      e->pre_drift(st_);
-    }
+    ScopedTimer t(timers_, e->name());
+    e->pre_drift(st_);
   }
   {
     ScopedTimer t(timers_, "integrate");
@@ -304,7 +344,7 @@ void Simulation::step() {
     e->post_drift(st_);
   }
   // Removed particles change every index: the lists and images are built anew.
-  rebuild_neighbors(numerics_.remove_lost && remove_lost_particles());
+  rebuild_neighbors(st_.comm->any(numerics_.remove_lost && remove_lost_particles()));
   compute_forces();
   {
     ScopedTimer t(timers_, "integrate");
@@ -319,7 +359,7 @@ void Simulation::step() {
   // add up.
   st_.time = time_.adaptive ? st_.time + dt
                             : time_origin_ + static_cast<double>(st_.step - step_origin_) * dt;
-  particle_steps_ += static_cast<std::int64_t>(p.n_local);
+  particle_steps_ += static_cast<std::int64_t>(n_global_);
   pair_steps_ += static_cast<double>(st_.neighbors.pairs());
   if (numerics_.check_every > 0 && st_.step % numerics_.check_every == 0) {
     ScopedTimer t(timers_, "health check");
@@ -342,20 +382,14 @@ bool Simulation::finished() const {
 void Simulation::check_health() const {
   const Particles& p = st_.p;
   const Domain& d = st_.domain;
-  auto fail = [&](std::size_t i, const std::string& what) {
-    std::ostringstream os;
-    os << "step " << st_.step << " (t = " << st_.time << "): particle id " << p.id[i] << " "
-       << what;
-    throw NumericalFailure(os.str());
-  };
-  // The scan runs in parallel and finds the lowest index that fails any check; the serial
-  // loop below then starts there and words the message (the same particle and message for any
-  // thread count).
+  // The scan runs in parallel and finds the lowest particle id that fails any check, over all
+  // ranks; the rank that owns it words the message and every rank throws it (the same particle
+  // and message for any number of threads and ranks).
   const auto n = static_cast<std::ptrdiff_t>(p.n_local);
-  std::ptrdiff_t first_bad = n;
+  std::int64_t first_bad = std::numeric_limits<std::int64_t>::max();
   const bool density = !p.rho.empty(), energy = !p.e.empty();
   // The bounds of the box, open along periodic axes; the tests below are combined without
-  // branches (x - x is 0 for a finite x and NaN otherwise), the same verdict as the wording loop.
+  // branches (x - x is 0 for a finite x and NaN otherwise), the same verdict as the wording.
   Vec lo = Vec::Constant(-std::numeric_limits<double>::infinity()), hi = -lo;
   for (int a = 0; a < d.dim; ++a)
     if (!d.periodic(a)) {
@@ -374,38 +408,49 @@ void Simulation::check_health() const {
       const double ratio = p.rho[i] / st_.rho0(i);
       bad |= (p.phase[i] == Phase::fluid) & !((ratio >= numerics_.density_low) & (ratio <= numerics_.density_high));
     }
-    if (bad) first_bad = std::min(first_bad, ii);
+    if (bad) first_bad = std::min(first_bad, p.id[i]);
   }
-  for (auto i = static_cast<std::size_t>(first_bad); i < p.n_local; ++i) {
-    if (!p.x[i].allFinite()) fail(i, "position is not finite");
-    if (!p.v[i].allFinite()) fail(i, "velocity is not finite");
-    if (!p.e.empty() && !std::isfinite(p.e[i])) fail(i, "specific energy is not finite");
-    if (!p.a[i].allFinite()) fail(i, "acceleration is not finite");
-    for (int a = 0; a < d.dim; ++a) {
-      if (d.periodic(a)) continue;
-      if (p.x[i][a] < d.lo[a] || p.x[i][a] > d.hi[a]) {
-        std::ostringstream os;
-        os << "left the domain: position " << "xyz"[a] << " = " << p.x[i][a] << " outside ["
-           << d.lo[a] << ", " << d.hi[a] << "]";
-        fail(i, os.str());
-      }
+  const Comm& comm = *st_.comm;
+  const std::int64_t worst = comm.min(first_bad);
+  if (worst == std::numeric_limits<std::int64_t>::max()) return;
+  std::string message;
+  int owner = -1;
+  for (std::size_t i = 0; i < p.n_local; ++i)
+    if (p.id[i] == worst) {
+      message = unhealthy(i);
+      owner = comm.rank();
     }
-    if (p.v[i].norm() > max_speed_) {
-      std::ostringstream os;
-      os << "speed " << p.v[i].norm() << " exceeds numerics.max_speed = " << max_speed_;
-      fail(i, os.str());
-    }
-    if (!p.rho.empty() && p.phase[i] == Phase::fluid) {
-      const double ratio = p.rho[i] / st_.rho0(i);
-      if (!std::isfinite(ratio)) fail(i, "density is not finite");
-      if (ratio < numerics_.density_low || ratio > numerics_.density_high) {
-        std::ostringstream os;
-        os << "density " << p.rho[i] << " is " << ratio << " x rest density, outside the band ["
-           << numerics_.density_low << ", " << numerics_.density_high << "]";
-        fail(i, os.str());
-      }
+  owner = static_cast<int>(comm.max(static_cast<double>(owner)));
+  throw NumericalFailure(comm.broadcast(message, owner));
+}
+
+std::string Simulation::unhealthy(std::size_t i) const {
+  const Particles& p = st_.p;
+  const Domain& d = st_.domain;
+  std::ostringstream os;
+  os << "step " << st_.step << " (t = " << st_.time << "): particle id " << p.id[i] << " ";
+  if (!p.x[i].allFinite()) return os.str() + "position is not finite";
+  if (!p.v[i].allFinite()) return os.str() + "velocity is not finite";
+  if (!p.e.empty() && !std::isfinite(p.e[i])) return os.str() + "specific energy is not finite";
+  if (!p.a[i].allFinite()) return os.str() + "acceleration is not finite";
+  for (int a = 0; a < d.dim; ++a) {
+    if (d.periodic(a)) continue;
+    if (p.x[i][a] < d.lo[a] || p.x[i][a] > d.hi[a]) {
+      os << "left the domain: position " << "xyz"[a] << " = " << p.x[i][a] << " outside [" << d.lo[a] << ", "
+         << d.hi[a] << "]";
+      return os.str();
     }
   }
+  if (p.v[i].norm() > max_speed_) {
+    os << "speed " << p.v[i].norm() << " exceeds numerics.max_speed = " << max_speed_;
+    return os.str();
+  }
+  if (p.rho.empty()) return os.str() + "is out of bounds";
+  const double ratio = p.rho[i] / st_.rho0(i);
+  if (!std::isfinite(ratio)) return os.str() + "density is not finite";
+  os << "density " << p.rho[i] << " is " << ratio << " x rest density, outside the band [" << numerics_.density_low
+     << ", " << numerics_.density_high << "]";
+  return os.str();
 }
 
 std::vector<Column> Simulation::make_thermo_columns() const {
@@ -429,17 +474,19 @@ std::vector<Column> Simulation::make_thermo_columns() const {
 
 Diagnostics Simulation::diagnostics() const {
   const Particles& p = st_.p;
-  double ke = 0.0, mass = 0.0;
-  Vec mom = Vec::Zero();
+  const Comm& comm = *st_.comm;
+  ExactSum ke, mass;
+  std::array<ExactSum, 3> mom;
   for (std::size_t i = 0; i < p.n_local; ++i) {
     ke += 0.5 * p.m[i] * p.v[i].squaredNorm();
     mass += p.m[i];
-    if (p.motion[i] == Motion::free) mom += p.m[i] * p.v[i];
+    if (p.motion[i] == Motion::free)
+      for (int a = 0; a < 3; ++a) mom[static_cast<std::size_t>(a)] += p.m[i] * p.v[i][a];
   }
-  std::vector<double> values = {static_cast<double>(st_.step), st_.time, st_.dt, static_cast<double>(p.n_local),
-                                ke, mom[0], mom[1], mom[2], mass};
+  std::vector<double> values = {static_cast<double>(st_.step), st_.time, st_.dt, static_cast<double>(n_global_),
+                                comm.sum(ke), comm.sum(mom[0]), comm.sum(mom[1]), comm.sum(mom[2]), comm.sum(mass)};
   if (numerics_.remove_lost) values.push_back(static_cast<double>(lost_particles()));
-  double total = ke;
+  double total = values[4];  // kinetic energy
   for (const auto& e : effects_) {
     const std::size_t before = values.size();
     e->diagnostics(st_, values);

@@ -33,6 +33,9 @@ struct NumericsSettings {
   // false: every pair pass takes its general loop, also for bulk particles (State::uniform_fluid);
   // the results are the same bit for bit (tests/unit/test_fast_paths.cpp).
   bool bulk_fast_path = true;
+  // Several ranks: the bricks are placed anew at a neighbour build when the largest brick's
+  // weighted particle count exceeds the mean by more than this fraction (0: at every build).
+  double rebalance_tolerance = 0.1;
 };
 
 // Wall-clock seconds spent in each stage or effect, in the order first seen.
@@ -79,7 +82,11 @@ class Simulation {
   void step();
   bool finished() const;
   // Particles removed for leaving the domain through an open boundary (numerics.lost: remove).
-  std::size_t lost_particles() const { return initial_particles_ - st_.p.n_local; }
+  std::size_t lost_particles() const { return initial_particles_ - n_global_; }
+  // Particles on all ranks.
+  std::size_t particles() const { return n_global_; }
+  // How often the bricks were placed (at the first build, then at each rebalance).
+  int rebalances() const { return rebalances_; }
 
   State& state() { return st_; }
   const State& state() const { return st_; }
@@ -111,7 +118,12 @@ class Simulation {
   std::int64_t last_good_step() const { return last_good_step_; }
 
  private:
+  // Keeps this rank's share of the particles every rank has read (every rank-th), returning
+  // their indices.
+  std::vector<std::size_t> distribute();
   void rebuild_neighbors(bool force = false);
+  // What is wrong with owned particle i (the health check's message).
+  std::string unhealthy(std::size_t i) const;
   void build_lists();
   void compute_forces();
   void choose_dt();
@@ -138,7 +150,9 @@ class Simulation {
   double pair_steps_ = 0.0;
   double time_origin_ = 0.0;
   std::int64_t step_origin_ = 0;
-  std::size_t initial_particles_ = 0;  // as set up from the scene (restarts construct the same)
+  std::size_t initial_particles_ = 0;
+  std::size_t n_global_ = 0;  // particles on all ranks, counted at each build
+  int rebalances_ = 0;  // as set up from the scene (restarts construct the same)
   Particles last_good_;
   double last_good_time_ = 0.0;
   std::int64_t last_good_step_ = 0;

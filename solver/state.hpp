@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/comm.hpp"
+#include "solver/decomposition.hpp"
 #include "solver/kernel_gradient.hpp"
 #include "solver/kernels.hpp"
 #include "solver/neighbors.hpp"
@@ -21,7 +23,11 @@ struct State {
   // health check's density ratio.
   std::vector<double> rest_density;
   NeighborList neighbors;
-  Halo halo;  // periodic images; refresh after changing fields that neighbours read
+  Halo halo;  // periodic images and other ranks' particles; refresh after changing fields that neighbours read
+  Decomposition decomposition;  // which brick of the domain this rank owns
+  // The ranks of the run. Sums and extrema over all particles (dt bounds, thermo columns) go
+  // through it, by every rank at the same point of the step.
+  const Comm* comm = &Comm::world();
 
   double time = 0.0;
   double dt = 0.0;

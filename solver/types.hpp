@@ -27,6 +27,12 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An input problem found in one particle's data during the run (a particle that would need
+// more bonds than a list holds): on several ranks only the rank that holds the particle sees it.
+struct ParticleInputError : InputError {
+  using InputError::InputError;
+};
+
 // A run that went numerically wrong (NaN, particle out of the domain, ...): exit code 3.
 struct NumericalFailure : std::runtime_error {
   using std::runtime_error::runtime_error;

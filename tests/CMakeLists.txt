@@ -219,3 +219,24 @@ if(RHEO_SANITIZE)
     set_property(TEST cli.round_trip PROPERTY TIMEOUT 7200)  # the sanitizers slow rheo 3-5 times
   endif()
 endif()
+
+# Several ranks (label mpi): an MPI build's rheo (cmake -DRHEO_WITH_MPI=ON, scripts/setup_mpi.sh)
+# against this build's. scripts/test.sh builds it and passes its path; without it these tests
+# are not defined.
+set(RHEO_MPI_RHEO "" CACHE FILEPATH "rheo of an MPI build, for the tests labelled mpi")
+if(RHEO_MPI_RHEO)
+  # thermo.csv and every frame identical to the serial build on 1-4 ranks x 1-2 threads, six
+  # scenes (tests/mpi/same_as_serial.sh), about 4 minutes on 2 cores.
+  add_test(NAME mpi.same_as_serial
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_as_serial.sh $<TARGET_FILE:rheo> ${RHEO_MPI_RHEO}
+                   ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/mpi_same)
+  # Restarts 4 -> 2 -> 1 and 1 -> 3 ranks identical to an uninterrupted run, about 1 minute.
+  add_test(NAME mpi.restart_ranks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh $<TARGET_FILE:rheo> ${RHEO_MPI_RHEO}
+                   ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart)
+  # An input error and a numerical failure on 2 ranks: the serial exit code and message.
+  add_test(NAME mpi.failures
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/failures.sh $<TARGET_FILE:rheo> ${RHEO_MPI_RHEO}
+                   ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/mpi_failures)
+  set_tests_properties(mpi.same_as_serial mpi.restart_ranks mpi.failures PROPERTIES LABELS mpi TIMEOUT 1800)
+endif()

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Failures on 2 ranks end every rank with the serial build's exit code and message, never a
+# hang (every run has a time limit): an input error (exit 2) and a numerical failure (exit 3,
+# with the last good state written as in a serial run).
+# Usage: failures.sh SERIAL_RHEO MPI_RHEO CONFIGS WORKDIR
+set -uo pipefail
+serial="$1"; mpi="$2"; configs="$3"; work="$4"
+source "$(cd "$(dirname "$0")/../cli" && pwd)/common.sh"
+export OMP_WAIT_POLICY=PASSIVE
+rm -rf "$work"; mkdir -p "$work"; cd "$work"
+# check NAME CODE ARGS...: the same exit code from both builds, and the serial build's message
+# (its stderr) once in the MPI run's stderr (mpirun adds its own notice after it).
+check() {
+  local name=$1 code=$2; shift 2
+  "$serial" "$@" -o "$name.serial" > /dev/null 2> "$name.serial.err"
+  local rc=$?
+  [ $rc = "$code" ] || fail "$name: the serial build exited $rc, expected $code"
+  timeout 300 mpirun --oversubscribe --allow-run-as-root --bind-to none -np 2 "$mpi" "$@" -o "$name.mpi" \
+    > /dev/null 2> "$name.mpi.err"
+  rc=$?
+  [ $rc != 124 ] || fail "$name: 2 ranks did not end within 300 s"
+  [ $rc = "$code" ] || fail "$name: 2 ranks exited $rc, expected $code: $(head -5 "$name.mpi.err")"
+  local message; message=$(cat "$name.serial.err")
+  [ -n "$message" ] || fail "$name: the serial build printed no message"
+  [ "$(grep -cxF -- "$(head -1 "$name.serial.err")" "$name.mpi.err")" = 1 ] ||
+    fail "$name: the serial message is not printed once on 2 ranks:\n$(cat "$name.mpi.err")"
+  grep -qF -- "$message" "$name.mpi.err" || fail "$name: messages differ:\n$message\n---\n$(cat "$name.mpi.err")"
+  echo "  $name: exit $code on 1 and 2 ranks, same message: $(head -1 "$name.serial.err")"
+}
+check input_error 2 run "$configs/dam_break.yaml" -q --set time.dt=-1
+check numerical_failure 3 run "$configs/dam_break.yaml" -q --set time.dt=3.0 --set time.steps=300 \
+  --set output.every_steps=1
+for f in status frames/last_good.vtu; do
+  cmp -s "numerical_failure.serial/$f" "numerical_failure.mpi/$f" || fail "numerical failure: $f differs"
+done
+echo "  numerical failure: status 'failed' and the last good state identical on 1 and 2 ranks"

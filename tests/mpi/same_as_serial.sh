@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Runs on several ranks give the serial build's results bit for bit: thermo.csv, every frame and
+# the frame index of `mpirun -np P rheo-mpi run SCENE` against `rheo run SCENE` (the serial
+# build), for P = 1, 2, 3, 4 ranks and 1 and 2 threads per rank. The scenes cover walls
+# (dam_break), periodic axes split between ranks (taylor_green: RK1 kernel, shifting), a periodic channel with a
+# body force (poiseuille), heat, phase change, bonds and contact (melt, ice_cubes), and 3D
+# (dam_break_3d); 3 ranks split a domain unevenly, and one case per scene places the bricks
+# anew at every neighbour build (numerics.rebalance_tolerance = 0).
+# Usage: same_as_serial.sh SERIAL_RHEO MPI_RHEO CONFIGS WORKDIR [SCENE:STEPS ...]
+set -uo pipefail
+serial="$1"; mpi="$2"; configs="$3"; work="$4"; shift 4
+source "$(cd "$(dirname "$0")/../cli" && pwd)/common.sh"
+# More ranks x threads than cores: threads that wait must not spin (tests/cli/restart.sh).
+export OMP_WAIT_POLICY=PASSIVE
+mpirun=(mpirun --oversubscribe --allow-run-as-root --bind-to none)
+cases=("$@")
+[ ${#cases[@]} -gt 0 ] || cases=(dam_break:300 taylor_green:200 poiseuille:200 melt:200 ice_cubes:200 dam_break_3d:60)
+rm -rf "$work"; mkdir -p "$work"; cd "$work"
+for c in "${cases[@]}"; do
+  scene=${c%%:*}; steps=${c##*:}
+  echo "== $scene ($steps steps)"
+  opts=(--set time.steps=$steps --set output.every_steps=$((steps / 4)) --set output.checkpoint.every_time=-1
+        --set output.checkpoint.every_wall=0 -q)
+  "$serial" run "$configs/$scene.yaml" -o "$scene.serial" --threads 1 "${opts[@]}" || fail "$scene: serial run"
+  for ranks in 1 2 3 4; do
+    for threads in 1 2; do
+      extra=()
+      # The last case of each scene rebalances at every neighbour build.
+      [ $ranks = 4 ] && [ $threads = 2 ] && extra=(--set numerics.rebalance_tolerance=0)
+      run="$scene.np$ranks.t$threads"
+      timeout 600 "${mpirun[@]}" -np $ranks "$mpi" run "$configs/$scene.yaml" -o "$run" --threads $threads \
+        "${opts[@]}" "${extra[@]}" || fail "$scene: $ranks ranks x $threads threads exited $?"
+      echo -n "  $ranks ranks x $threads threads${extra:+ (rebalance every build)}:"
+      same "$scene.serial" "$run"
+    done
+  done
+done
+echo "all runs identical to the serial build"
