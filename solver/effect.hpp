@@ -60,8 +60,10 @@ class Effect {
   void set_columns(std::vector<Column> c) { columns_ = std::move(c); }
   virtual void diagnostics(const State&, std::vector<double>& /*values*/) const {}
 
-  // Restart. What the effect carries from step to step outside the particle fields (counters),
-  // as named numbers; `resume` replaces `initialize` when a run continues from a checkpoint.
+  // Restart. What the effect carries from step to step outside the particle fields: counters,
+  // as named numbers, each this rank's share of the run's total (a checkpoint holds their sum
+  // over ranks; a restart gives it to the root rank). `resume` replaces `initialize` when a run
+  // continues from a checkpoint.
   virtual void save_state(Diagnostics&) const {}
   virtual void load_state(const Diagnostics&) {}
   virtual void resume(State&) {}

@@ -214,7 +214,9 @@ void Simulation::resume(const RunState& rs) {
     if (!exact) x_at_build_ = now;
   }
   for (std::size_t k = 0; k < effects_.size(); ++k) {
-    if (k < rs.effects.size()) effects_[k]->load_state(rs.effects[k]);
+    // The counters are the run's totals (summed over ranks when saved): the root rank carries
+    // them on, the others count from zero.
+    if (k < rs.effects.size() && st_.comm->root()) effects_[k]->load_state(rs.effects[k]);
     effects_[k]->resume(st_);
   }
   last_good_.assign_owned(p);

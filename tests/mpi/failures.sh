@@ -9,7 +9,8 @@ source "$(cd "$(dirname "$0")/../cli" && pwd)/common.sh"
 export OMP_WAIT_POLICY=PASSIVE
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 # check NAME CODE ARGS...: the same exit code from both builds, and the serial build's message
-# (its stderr) once in the MPI run's stderr (mpirun adds its own notice after it).
+# (its stderr, or the error lines of its log.txt) once in the MPI run's (mpirun adds its own
+# notice to stderr).
 check() {
   local name=$1 code=$2; shift 2
   "$serial" "$@" -o "$name.serial" > /dev/null 2> "$name.serial.err"
@@ -20,12 +21,16 @@ check() {
   rc=$?
   [ $rc != 124 ] || fail "$name: 2 ranks did not end within 300 s"
   [ $rc = "$code" ] || fail "$name: 2 ranks exited $rc, expected $code: $(head -5 "$name.mpi.err")"
-  local message; message=$(cat "$name.serial.err")
+  local a="$name.serial.err" b="$name.mpi.err"
+  if [ ! -s "$a" ]; then
+    grep "error:" "$name.serial/log.txt" > "$name.serial.log"; a="$name.serial.log"
+    grep "error:" "$name.mpi/log.txt" > "$name.mpi.log"; b="$name.mpi.log"
+  fi
+  local message; message=$(cat "$a")
   [ -n "$message" ] || fail "$name: the serial build printed no message"
-  [ "$(grep -cxF -- "$(head -1 "$name.serial.err")" "$name.mpi.err")" = 1 ] ||
-    fail "$name: the serial message is not printed once on 2 ranks:\n$(cat "$name.mpi.err")"
-  grep -qF -- "$message" "$name.mpi.err" || fail "$name: messages differ:\n$message\n---\n$(cat "$name.mpi.err")"
-  echo "  $name: exit $code on 1 and 2 ranks, same message: $(head -1 "$name.serial.err")"
+  [ "$(grep -cxF -- "$(head -1 "$a")" "$b")" = 1 ] || fail "$name: the serial message is not printed once on 2 ranks: $(cat "$b")"
+  grep -qF -- "$message" "$b" || fail "$name: messages differ: $message --- $(cat "$b")"
+  echo "  $name: exit $code on 1 and 2 ranks, same message: $(head -1 "$a")"
 }
 check input_error 2 run "$configs/dam_break.yaml" -q --set time.dt=-1
 check numerical_failure 3 run "$configs/dam_break.yaml" -q --set time.dt=3.0 --set time.steps=300 \

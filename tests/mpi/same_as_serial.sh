@@ -4,9 +4,10 @@
 # build), for P = 1, 2, 3, 4 ranks and 1 and 2 threads per rank. The scenes cover walls
 # (dam_break), periodic axes split between ranks (taylor_green: RK1 kernel, shifting), a periodic channel with a
 # body force (poiseuille), heat, phase change, bonds and contact (melt, ice_cubes), and 3D
-# (dam_break_3d); 3 ranks split a domain unevenly, and one case per scene places the bricks
-# anew at every neighbour build (numerics.rebalance_tolerance = 0).
-# Usage: same_as_serial.sh SERIAL_RHEO MPI_RHEO CONFIGS WORKDIR [SCENE:STEPS ...]
+# (dam_break_3d), and particles melting while bonded (melt_bar, heated 10 times faster than the
+# scene's rate); 3 ranks split a domain unevenly, and one case per scene places the bricks anew
+# at every neighbour build (numerics.rebalance_tolerance = 0).
+# Usage: same_as_serial.sh SERIAL_RHEO MPI_RHEO CONFIGS WORKDIR [SCENE:STEPS[:KEY=VALUE] ...]
 set -uo pipefail
 serial="$1"; mpi="$2"; configs="$3"; work="$4"; shift 4
 source "$(cd "$(dirname "$0")/../cli" && pwd)/common.sh"
@@ -14,13 +15,15 @@ source "$(cd "$(dirname "$0")/../cli" && pwd)/common.sh"
 export OMP_WAIT_POLICY=PASSIVE
 mpirun=(mpirun --oversubscribe --allow-run-as-root --bind-to none)
 cases=("$@")
-[ ${#cases[@]} -gt 0 ] || cases=(dam_break:300 taylor_green:200 poiseuille:200 melt:200 ice_cubes:200 dam_break_3d:60)
+[ ${#cases[@]} -gt 0 ] || cases=(dam_break:300 taylor_green:200 poiseuille:200 melt:200 ice_cubes:200 dam_break_3d:60
+                                  melt_bar:300:effects.heating.rate=0.2)
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 for c in "${cases[@]}"; do
-  scene=${c%%:*}; steps=${c##*:}
-  echo "== $scene ($steps steps)"
+  IFS=: read -r scene steps set <<< "$c"
+  echo "== $scene ($steps steps${set:+, $set})"
   opts=(--set time.steps=$steps --set output.every_steps=$((steps / 4)) --set output.checkpoint.every_time=-1
         --set output.checkpoint.every_wall=0 -q)
+  [ -n "$set" ] && opts+=(--set "$set")
   "$serial" run "$configs/$scene.yaml" -o "$scene.serial" --threads 1 "${opts[@]}" || fail "$scene: serial run"
   for ranks in 1 2 3 4; do
     for threads in 1 2; do
