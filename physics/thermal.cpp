@@ -86,8 +86,9 @@ void PhaseChange::post_drift(State& st) {
   }
   froze_ += froze;
   melted_ += melted;
-  // The neighbourhood marks (uniform fluid, same phase) were made for the old phases.
-  if (froze + melted > 0) st.forget_neighbourhoods();
+  // The neighbourhood marks (uniform fluid, same phase) were made for the old phases: on every
+  // rank, since a particle's neighbours may be another rank's.
+  if (st.comm->any(froze + melted > 0)) st.forget_neighbourhoods();
 }
 
 void PhaseChange::diagnostics(const State& st, std::vector<double>& d) const {

@@ -22,6 +22,7 @@ rheo_test_executable(unit_tests unit 300
   unit/test_thermal.cpp
   unit/test_solids.cpp
   unit/test_registry.cpp
+  unit/test_comm.cpp
   unit/test_fast_paths.cpp
 )
 
