@@ -78,6 +78,9 @@ void add_commands(CLI::App& app, Command& c) {
                     "thermo.csv columns for summary.csv, comma-separated (default: kinetic_energy)");
   sweep->add_option("--emit", c.sweep.emit, "write a job list instead of running: parallel (GNU parallel) or slurm")
       ->check(CLI::IsMember({"parallel", "slurm"}));
+  sweep->add_option("--ranks", c.sweep.ranks,
+                    "with --emit slurm: MPI ranks per case, each task started with srun (needs an MPI build)")
+      ->check(CLI::Range(1, 1 << 20));
   sweep->add_flag("--summary", c.sweep.summary_only, "only (re)write summary.csv");
 
   c.help_cmd = app.add_subcommand("help", "describe the effects a scene can list, from their declarations");

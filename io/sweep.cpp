@@ -18,6 +18,7 @@
 #include "io/reader.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "solver/comm.hpp"
 
 extern char** environ;
 
@@ -291,12 +292,14 @@ void emit_jobs(const SweepOptions& o, const fs::path& out, const std::vector<Cas
                              (out / "jobs.txt").string(), total, jobs, (out / "jobs.txt").string());
     return;
   }
+  // Several ranks per case: each array task is one MPI run of o.ranks tasks, started by srun.
+  const std::string launch = o.ranks > 1 ? "srun " : "";
   std::ofstream f(out / "slurm.sh");
   f << "#!/bin/bash\n"
     << "# A Slurm job array over the cases of this sweep: sbatch " << (abs / "slurm.sh").string() << "\n"
     << "#SBATCH --job-name=rheo-sweep\n"
     << fmt::format("#SBATCH --array=0-{}\n", total - 1)
-    << "#SBATCH --ntasks=1\n"
+    << fmt::format("#SBATCH --ntasks={}\n", o.ranks)
     << fmt::format("#SBATCH --cpus-per-task={}\n", threads)
     << "#SBATCH --output=" << (abs / "slurm-%A_%a.out").string() << "\n"
     << "set -euo pipefail\n"
@@ -306,9 +309,10 @@ void emit_jobs(const SweepOptions& o, const fs::path& out, const std::vector<Cas
     << "case_dir=" << shell_quote(abs.string()) << "/${cases[$SLURM_ARRAY_TASK_ID]}\n"
     << "threads=${SLURM_CPUS_PER_TASK:-" << threads << "}\n"
     << "case \"$(cat \"$case_dir/status\" 2>/dev/null)\" in interrupted|error)\n"
-    << "  exec " << shell_quote(o.program) << " run --restart \"$case_dir\" -q --threads \"$threads\" ;;\n"
+    << "  exec " << launch << shell_quote(o.program) << " run --restart \"$case_dir\" -q --threads \"$threads\" ;;\n"
     << "esac\n"
-    << "exec " << shell_quote(o.program) << " run \"$case_dir/scene.yaml\" -o \"$case_dir\" --force -q --threads \"$threads\"\n";
+    << "exec " << launch << shell_quote(o.program)
+    << " run \"$case_dir/scene.yaml\" -o \"$case_dir\" --force -q --threads \"$threads\"\n";
   f.close();
   fs::permissions(out / "slurm.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
@@ -364,6 +368,10 @@ std::size_t run_cases(const SweepSpec& spec, const SweepOptions& o, const fs::pa
 }  // namespace
 
 int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
+  if (o.ranks > 1 && o.emit != "slurm")
+    throw InputError("error: --ranks: several ranks per case are for --emit slurm (a local sweep runs each case on one rank)\n");
+  if (o.ranks > 1 && !Comm::mpi_build())
+    throw InputError("error: --ranks: this rheo is a serial build; run the sweep with an MPI build (scripts/setup_mpi.sh)\n");
   const fs::path out(o.outdir);
   std::vector<std::string> resolved;
   std::vector<Case> cases = expand_cases(spec, out, resolved);

@@ -28,6 +28,7 @@ struct SweepOptions {
   int jobs = 1;
   int threads = 0;          // per case; 0: cores / jobs
   std::string emit;         // "", "parallel" or "slurm": write the files, run nothing
+  int ranks = 1;            // MPI ranks per case (Slurm tasks, started with srun); > 1 needs emit slurm
   bool summary_only = false;
   std::string program;      // this executable, for the cases' command lines
 };

@@ -239,5 +239,10 @@ if(RHEO_MPI_RHEO)
   add_test(NAME mpi.failures
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/failures.sh $<TARGET_FILE:rheo> ${RHEO_MPI_RHEO}
                    ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/mpi_failures)
-  set_tests_properties(mpi.same_as_serial mpi.restart_ranks mpi.failures PROPERTIES LABELS mpi TIMEOUT 1800)
+  # rheo sweep --emit slurm --ranks 2: array tasks started with srun (here an srun on mpirun).
+  add_test(NAME mpi.slurm_sweep
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/slurm_sweep.sh $<TARGET_FILE:rheo> ${RHEO_MPI_RHEO}
+                   ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/mpi_slurm)
+  set_tests_properties(mpi.same_as_serial mpi.restart_ranks mpi.failures mpi.slurm_sweep PROPERTIES LABELS mpi
+                       TIMEOUT 1800)
 endif()
