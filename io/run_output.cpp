@@ -94,6 +94,23 @@ void on_root(F&& f) {
   throw IoError(failure.substr(1));
 }
 
+// Runs f on every rank (each writes its own file); an IoError on any rank is thrown on every
+// rank, with the message of the lowest rank that failed.
+template <class F>
+void everywhere(F&& f) {
+  const Comm& comm = Comm::world();
+  std::string failure;
+  try {
+    f();
+  } catch (const IoError& e) {
+    failure = e.what();
+    if (comm.size() == 1) throw;
+  }
+  if (comm.size() == 1) return;
+  const int first = static_cast<int>(comm.min(failure.empty() ? 1e9 : static_cast<double>(comm.rank())));
+  if (first < comm.size()) throw IoError(comm.broadcast(failure, first));
+}
+
 const char* signal_name(int s) {
   return s == SIGTERM ? "SIGTERM" : s == SIGINT ? "SIGINT" : s == SIGUSR1 ? "SIGUSR1" : "signal";
 }
@@ -458,7 +475,7 @@ class RunDriver {
     std::vector<std::pair<double, std::string>> frames, bonds;
     for (std::int64_t k = 0; k < prog.frames; ++k) {
       const double t = prog.frame_times[static_cast<std::size_t>(k)];
-      frames.emplace_back(t, frame_file(k, "particles", "vtu"));
+      frames.emplace_back(t, frame_file(k, "particles", sc_.output.pieces_per_rank ? "pvtu" : "vtu"));
       bonds.emplace_back(t, frame_file(k, "bonds", "vtu"));
     }
     if (vtu_) pvd_.assign(frames);
@@ -490,17 +507,49 @@ class RunDriver {
 
   // Frames hold the particles of every rank in ascending id (row k is particle id k, until
   // particles are removed), whatever the number of ranks.
+  // output.vtu_pieces: per_rank writes each rank's particles (in id order) as its own piece,
+  // frames/particles_NNNNNN.pR.vtu, indexed by frames/particles_NNNNNN.pvtu: nothing is
+  // gathered for the .vtu frames.
   void write_frame(const Particles& owned, double t) {
-    const Particles all = gather_by_id(owned, comm_);
-    on_root([&] { write_frame_files(all, t); });
+    const bool pieces = vtu_ && sc_.output.pieces_per_rank;
+    std::vector<std::string> piece_names;
+    std::vector<FrameArray> arrays;
+    if (pieces) write_piece(owned, t, piece_names, arrays);
+    const bool gather = hdf5_ || (vtu_ && (!pieces || sc_.output.bonds_as_lines));
+    const Particles all = gather ? gather_by_id(owned, comm_) : Particles{};
+    on_root([&] { write_frame_files(all, t, piece_names, arrays); });
     ++prog_.frames;
     prog_.frame_times.push_back(t);
   }
-  void write_frame_files(const Particles& p, double t) {
+  void write_piece(const Particles& owned, double t, std::vector<std::string>& names, std::vector<FrameArray>& arrays) {
     const std::int64_t k = prog_.frames;
+    const Particles mine = gather_by_id(owned, Comm{});  // this rank's, in id order
+    const std::string name = fmt::format("particles_{:06d}.p{}.vtu", k, comm_.rank());
+    everywhere([&] {
+      if (mine.n_local > 0) write_vtu((out_ / "frames" / name).string(), mine, sc_.output.fields, t, &sc_.materials);
+    });
+    // The root lists the pieces of the ranks that hold particles, with the arrays they carry.
+    const std::string listed = mine.n_local > 0 ? name + "\n" : "";
+    const std::vector<char> all = comm_.all_gather(std::vector<char>(listed.begin(), listed.end()));
+    std::istringstream in(std::string(all.begin(), all.end()));
+    for (std::string line; std::getline(in, line);) names.push_back(line);
+    const int first = static_cast<int>(comm_.min(mine.n_local > 0 ? static_cast<double>(comm_.rank()) : 1e9));
+    std::string signature;
+    if (comm_.rank() == first)
+      for (const FrameArray& f : frame_arrays(mine, sc_.output.fields, &sc_.materials))
+        signature += fmt::format("{} {} {}\n", f.name, f.components, f.integer ? 1 : 0);
+    if (first < comm_.size()) signature = comm_.broadcast(signature, first);
+    std::istringstream sig(signature);
+    for (FrameArray f; sig >> f.name >> f.components >> f.integer;) arrays.push_back(f);
+  }
+  void write_frame_files(const Particles& p, double t, const std::vector<std::string>& pieces,
+                         const std::vector<FrameArray>& arrays) {
+    const std::int64_t k = prog_.frames;
+    const bool per_rank = vtu_ && sc_.output.pieces_per_rank;
     if (vtu_) {
-      const fs::path f = out_ / frame_file(k, "particles", "vtu");
-      write_vtu(f.string(), p, sc_.output.fields, t, &sc_.materials);
+      const fs::path f = out_ / frame_file(k, "particles", per_rank ? "pvtu" : "vtu");
+      if (per_rank) write_pvtu(f.string(), arrays, pieces);
+      else write_vtu(f.string(), p, sc_.output.fields, t, &sc_.materials);
       unsynced_.push_back(f);
       if (sc_.output.bonds_as_lines) {
         const fs::path b = out_ / frame_file(k, "bonds", "vtu");
@@ -513,7 +562,7 @@ class RunDriver {
       write_h5_frame(f.string(), p, sc_.output.fields, t, &sc_.materials);
       unsynced_.push_back(f);
     }
-    if (vtu_) pvd_.add(t, frame_file(k, "particles", "vtu"));
+    if (vtu_) pvd_.add(t, frame_file(k, "particles", per_rank ? "pvtu" : "vtu"));
     if (vtu_ && sc_.output.bonds_as_lines) bond_pvd_.add(t, frame_file(k, "bonds", "vtu"));
     if (hdf5_) xmf_.add(out_.string(), t, frame_file(k, "particles", "h5"));
   }

@@ -1031,6 +1031,7 @@ class SceneReader {
     if (facts.needs(Field::bonds)) default_fields.push_back("bond_count");
     sc.output.fields = r.strings("fields", default_fields);
     sc.output.bonds_as_lines = r.boolean("bonds_as_lines", false);
+    sc.output.pieces_per_rank = r.choice("vtu_pieces", {"one", "per_rank"}, "one") == "per_rank";
     sc.output.formats = r.strings("formats", {"vtu"});
     for (const auto& f : sc.output.formats)
       r.require(f == "vtu" || f == "hdf5", "formats", "expected a list of vtu, hdf5, got '" + f + "'");

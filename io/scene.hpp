@@ -67,6 +67,7 @@ struct OutputSpec {
   std::int64_t log_every = -1;    // progress line interval in steps (< 0: about 20 lines a run)
   std::vector<std::string> fields;
   bool bonds_as_lines = false;  // also frames/bonds_NNNNNN.vtu and bonds.pvd
+  bool pieces_per_rank = false;  // vtu frames as one piece per rank and a .pvtu (output.vtu_pieces)
   std::vector<std::string> formats{"vtu"};  // vtu: particles.pvd; hdf5: particles.xmf + .h5 frames
   // Checkpoints (io/checkpoint.hpp), in OUTDIR/checkpoints.
   double checkpoint_every_time = -1.0;  // simulated time between checkpoints (< 0: none)

@@ -169,6 +169,24 @@ void write_vtu(const std::string& path, const Particles& p, const std::vector<st
   write_grid(path, grid, time);
 }
 
+void write_pvtu(const std::string& path, const std::vector<FrameArray>& arrays, const std::vector<std::string>& pieces) {
+  // The types write_vtu gives each array.
+  auto type = [](const FrameArray& f) { return f.name == "id" ? "Int64" : f.integer ? "Int32" : "Float64"; };
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << "  <PUnstructuredGrid GhostLevel=\"0\">\n"
+      << "    <PPointData>\n";
+  for (const FrameArray& f : arrays)
+    out << "      <PDataArray type=\"" << type(f) << "\" Name=\"" << f.name << "\" NumberOfComponents=\"" << f.components
+        << "\"/>\n";
+  out << "    </PPointData>\n"
+      << "    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  for (const std::string& piece : pieces) out << "    <Piece Source=\"" << piece << "\"/>\n";
+  out << "  </PUnstructuredGrid>\n</VTKFile>\n";
+  write_atomically(path, out.str());
+}
+
 void write_bonds_vtu(const std::string& path, const Particles& p, double time, const Vec& period) {
   const std::size_t n = p.n_local;
   std::vector<std::int64_t> index;

@@ -31,6 +31,11 @@ std::vector<FrameArray> frame_arrays(const Particles& p, const std::vector<std::
 void write_vtu(const std::string& path, const Particles& p, const std::vector<std::string>& fields,
                double time, const std::vector<Material>* materials = nullptr);
 
+// The parallel index of a frame written as pieces (one .vtu per rank): `arrays` as in the
+// pieces (frame_arrays of any rank that holds particles), `pieces` their file names relative to
+// the index.
+void write_pvtu(const std::string& path, const std::vector<FrameArray>& arrays, const std::vector<std::string>& pieces);
+
 // Bonds as VTK lines (each bond once, between the two particle positions; periodic bonds are
 // drawn to the partner's nearest image), with point array `id` and cell array `rest_length`.
 void write_bonds_vtu(const std::string& path, const Particles& p, double time, const Vec& period);

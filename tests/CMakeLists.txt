@@ -243,6 +243,11 @@ if(RHEO_MPI_RHEO)
   add_test(NAME mpi.slurm_sweep
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/slurm_sweep.sh $<TARGET_FILE:rheo> ${RHEO_MPI_RHEO}
                    ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/mpi_slurm)
-  set_tests_properties(mpi.same_as_serial mpi.restart_ranks mpi.failures mpi.slurm_sweep PROPERTIES LABELS mpi
-                       TIMEOUT 1800)
+  # output.vtu_pieces: per_rank on 3 ranks: pieces hold the serial frames; pvbatch renders the run.
+  add_test(NAME mpi.pvtu_render
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/pvtu_render.sh $<TARGET_FILE:rheo> ${RHEO_MPI_RHEO}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_pvtu)
+  set_tests_properties(mpi.pvtu_render PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(mpi.same_as_serial mpi.restart_ranks mpi.failures mpi.slurm_sweep mpi.pvtu_render PROPERTIES
+                       LABELS mpi TIMEOUT 1800)
 endif()
