@@ -744,9 +744,10 @@ class RunDriver {
                              pair_steps / std::max(elapsed, 1e-12) / 1e6, pair_steps / std::max(ps, 1.0)));
     if (comm_.size() > 1)
       log(fmt::format("{} ranks: communication {:.3f} s on the busiest rank ({:.1f}% of the wall time), {:.1f} MB sent "
-                      "({:.0f} B per step), bricks placed {} times",
+                      "({:.0f} B per step), bricks placed {} times, {} halo copies on the root rank for {} owned",
                       comm_.size(), comm_seconds, 100.0 * comm_seconds / std::max(elapsed, 1e-12), sent / 1e6,
-                      sent / std::max<double>(1.0, static_cast<double>(st_.step - steps_at_start_)), sim_.rebalances()));
+                      sent / std::max<double>(1.0, static_cast<double>(st_.step - steps_at_start_)), sim_.rebalances(),
+                      st_.halo.size(), st_.p.n_local));
     if (sim_.uses_neighbors() && st_.step > 0)
       log(fmt::format("neighbour lists built {} times in {} steps (a build every {:.1f} steps)",
                              sim_.neighbor_builds(), st_.step,

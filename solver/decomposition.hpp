@@ -17,8 +17,9 @@ struct Domain;
 
 class Decomposition {
  public:
-  // Cost weights in the balance: a fixed particle (a wall) skips most pair work.
-  static constexpr int kWeightFree = 4, kWeightFixed = 1;
+  // Cost weights in the balance: a fixed particle (a wall) skips most pair work (12 : 1 measured
+  // better than 4 : 1 on the 3D dam break at 1e5 particles, docs/scaling.md).
+  static constexpr int kWeightFree = 12, kWeightFixed = 1;
 
   int ranks() const { return grid_[0] * grid_[1] * grid_[2]; }
   int grid(int axis) const { return grid_[static_cast<std::size_t>(axis)]; }

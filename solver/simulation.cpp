@@ -22,6 +22,13 @@ void StageTimers::add(const std::string& name, double seconds) {
   }
 }
 
+double StageTimers::close(double seconds) {
+  const double inner = nested_.back();
+  nested_.pop_back();
+  if (!nested_.empty()) nested_.back() += seconds;
+  return inner;
+}
+
 double StageTimers::total() const {
   double t = 0.0;
   for (const auto& e : entries_) t += e.second;
@@ -31,8 +38,13 @@ double StageTimers::total() const {
 namespace {
 class ScopedTimer {
  public:
-  ScopedTimer(StageTimers& t, std::string name) : t_(t), name_(std::move(name)), start_(omp_get_wtime()) {}
-  ~ScopedTimer() { t_.add(name_, omp_get_wtime() - start_); }
+  ScopedTimer(StageTimers& t, std::string name) : t_(t), name_(std::move(name)), start_(omp_get_wtime()) {
+    t_.open();
+  }
+  ~ScopedTimer() {
+    const double seconds = omp_get_wtime() - start_;
+    t_.add(name_, seconds - t_.close(seconds));
+  }
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;
 
@@ -81,7 +93,10 @@ bool Simulation::remove_lost_particles() {
   return true;
 }
 
-void Simulation::refresh_halo() { st_.halo.refresh(st_.p, *st_.comm); }
+void Simulation::refresh_halo() {
+  ScopedTimer t(timers_, "halo exchange");
+  st_.halo.refresh(st_.p, *st_.comm);
+}
 
 void Simulation::rebuild_neighbors(bool force) {
   ScopedTimer t(timers_, "neighbors");
@@ -116,6 +131,7 @@ void Simulation::rebuild_neighbors(bool force) {
     // Particles go to the rank whose brick holds them; the bricks move first when the weighted
     // counts have drifted apart (or at every build, with a tolerance of 0).
     Decomposition& dec = st_.decomposition;
+    ScopedTimer migration(timers_, "migration");
     if (!dec.balanced_once() || dec.imbalance(p, comm) > 1.0 + numerics_.rebalance_tolerance) {
       dec.balance(p, st_.domain, h + skin, comm);
       ++rebalances_;

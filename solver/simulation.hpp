@@ -38,16 +38,23 @@ struct NumericsSettings {
   double rebalance_tolerance = 0.1;
 };
 
-// Wall-clock seconds spent in each stage or effect, in the order first seen.
+// Wall-clock seconds spent in each stage or effect, in the order first seen. A timed section
+// inside another (the halo exchange inside a neighbour update) counts for itself only: the
+// entries add up to the time measured.
 class StageTimers {
  public:
   void add(const std::string& name, double seconds);
   const std::vector<std::pair<std::string, double>>& entries() const { return entries_; }
   double total() const;
+  // For the timers of nested sections: open() starts one, close() returns the seconds its own
+  // nested sections took (to be left out of it) and adds its whole time to the enclosing one's.
+  void open() { nested_.push_back(0.0); }
+  double close(double seconds);
 
  private:
   std::vector<std::pair<std::string, double>> entries_;
   std::map<std::string, std::size_t> index_;
+  std::vector<double> nested_;
 };
 
 // Everything a run carries between steps outside the particle fields: with the owned particles
