@@ -71,12 +71,15 @@ void Halo::build(Particles& p, const Domain& domain, double cutoff, const Decomp
 void Halo::refresh(Particles& p, const Comm& comm) const {
   for (const Send& s : sends_) {
     if (s.to == comm.rank() && s.from == comm.rank()) {
-      // A periodic image of this rank's own particles: copied in place.
+      // A periodic image of this rank's own particles: copied in place, every field in one
+      // parallel region (a region per field costs more than the copies in small scenes).
       const auto n = static_cast<std::ptrdiff_t>(s.idx.size());
+#pragma omp parallel if (n > 4096)
       p.for_each_selected(false, fields_, [&](auto& f) {
         using Value = typename std::decay_t<decltype(f)>::value_type;
         if constexpr (std::is_same_v<Value, Vec>) {
           if (&f == &p.x) {
+#pragma omp for schedule(static) nowait
             for (std::ptrdiff_t g = 0; g < n; ++g) {
               Vec y = f[s.idx[static_cast<std::size_t>(g)]];
               for (int c = 0; c < 3; ++c)
@@ -86,7 +89,7 @@ void Halo::refresh(Particles& p, const Comm& comm) const {
             return;
           }
         }
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp for schedule(static) nowait
         for (std::ptrdiff_t g = 0; g < n; ++g) f[s.recv_at + static_cast<std::size_t>(g)] = f[s.idx[static_cast<std::size_t>(g)]];
       });
       continue;
