@@ -742,12 +742,27 @@ class RunDriver {
     if (sim_.uses_neighbors() && st_.step > steps_at_start_)
       log(fmt::format("{:.3f} M pair interactions/s ({:.1f} neighbours per particle)",
                              pair_steps / std::max(elapsed, 1e-12) / 1e6, pair_steps / std::max(ps, 1.0)));
-    if (comm_.size() > 1)
+    if (comm_.size() > 1) {
+      const double steps = std::max<double>(1.0, static_cast<double>(st_.step - steps_at_start_));
+      const CommTally& c = sim_.step_comm();
       log(fmt::format("{} ranks: communication {:.3f} s on the busiest rank ({:.1f}% of the wall time), {:.1f} MB sent "
-                      "({:.0f} B per step), bricks placed {} times, {} halo copies on the root rank for {} owned",
+                      "({:.0f} B per step), bricks placed {} times, {} halo copies for {} owned particles",
                       comm_.size(), comm_seconds, 100.0 * comm_seconds / std::max(elapsed, 1e-12), sent / 1e6,
-                      sent / std::max<double>(1.0, static_cast<double>(st_.step - steps_at_start_)), sim_.rebalances(),
-                      st_.halo.size(), st_.p.n_local));
+                      sent / steps, sim_.rebalances(), comm_.sum(static_cast<std::int64_t>(st_.halo.size())),
+                      sim_.particles()));
+      // Computing time per rank: the steps' time less the communication inside them.
+      const double busy = sim_.step_seconds() - c.seconds;
+      ExactSum total;
+      total += busy;
+      const double busiest = comm_.max(busy), mean = comm_.sum(total) / comm_.size();
+      log(fmt::format("load balance: the busiest rank computed {:.3f} s in the steps, the mean {:.3f} s "
+                      "({:.1f}% above)",
+                      busiest, mean, 100.0 * (busiest / std::max(mean, 1e-12) - 1.0)));
+      log(fmt::format("root rank, per step: {:.4f} s in communication, {:.0f} B sent in {:.1f} exchanges, "
+                      "{:.1f} collective calls",
+                      c.seconds / steps, static_cast<double>(c.bytes) / steps, static_cast<double>(c.exchanges) / steps,
+                      static_cast<double>(c.collectives) / steps));
+    }
     if (sim_.uses_neighbors() && st_.step > 0)
       log(fmt::format("neighbour lists built {} times in {} steps (a build every {:.1f} steps)",
                              sim_.neighbor_builds(), st_.step,

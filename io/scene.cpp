@@ -1080,7 +1080,7 @@ class SceneReader {
     sc.numerics.max_speed = r.number("max_speed", -1.0);
     sc.numerics.remove_lost = r.choice("lost", {"error", "remove"}, "error") == "remove";
     sc.numerics.bulk_fast_path = r.boolean("bulk_fast_path", true);
-    sc.numerics.rebalance_tolerance = r.number("rebalance_tolerance", 0.1);
+    sc.numerics.rebalance_tolerance = r.number("rebalance_tolerance", 0.05);
     r.require(sc.numerics.rebalance_tolerance >= 0.0, "rebalance_tolerance", "expected >= 0");
     bool open_face = false;
     for (int a = 0; a < dim; ++a) open_face = open_face || !sc.domain.periodic(a);

@@ -13,13 +13,18 @@ Sections (all measured in this one run, on this machine):
   threads    two threads against one on scenes of 1e5 particles and more.
   scale      time per particle-step and peak memory per particle from 1e4 to 1e6 particles, 2D and 3D.
   pysph      the same scenes in PySPH (postprocess/pysph_compare.py), same particle counts, 2 threads.
+  ranks      the MPI build (scripts/setup_mpi.sh) on 2 ranks x 1 thread against 1 rank x 2 threads
+             and the serial build, 1e5 and 1e6 particles, and a model of 10^8 particles on up to 1024
+             ranks from those costs (postprocess/bench_ranks.py); skipped without build-mpi/rheo.
   contention two 2-thread runs started together against one alone, with the thread governor and
              with --fixed-threads (wall seconds of the whole process); not in the default list
              (it needs the machine to itself): --only contention --docs docs/contention.md
 
 Step times are the solver's own stage timers (the `stage` table at the end of log.txt: the steps,
 without start-up, frames and checkpoints); memory is the process's peak resident set (VmHWM).
-Writes OUT/benchmark.json (default OUT = out/benchmark) and docs/performance.md.
+Writes OUT/benchmark.json (default OUT = out/benchmark) and docs/performance.md. With --only, the
+sections measured replace those of the same name in an existing docs file (the others stay, with
+the run that made them named in their place).
 """
 import argparse
 import copy
@@ -33,6 +38,7 @@ import subprocess
 import sys
 import time
 
+import bench_ranks
 from rheo_log import cpu_model, stage_rows, summary
 
 try:
@@ -402,13 +408,13 @@ def machine():
     return info
 
 
-def report(result, path):
+def report(result, path, merge=False):
     m = result["machine"]
     # docs/performance.md holds the default sections; another --docs file (docs/contention.md) says
     # how it was made.
     full = os.path.basename(path) == "performance.md"
     sections = [k for k in result if k != "machine"]
-    command = ("scripts/benchmark.sh" if full else "/usr/bin/python3 postprocess/benchmark.py --only %s --docs %s"
+    command = ("scripts/benchmark.sh" if full and not merge else "/usr/bin/python3 postprocess/benchmark.py --only %s --docs %s"
                % (",".join(sections), os.path.relpath(path, ROOT)))
     md = ["# Performance\n" if full else "# Performance: %s\n" % ", ".join(sections),
           "Measured by `%s` in one run on %s: %s, %s cores, %s GB, "
@@ -504,6 +510,8 @@ def report(result, path):
         md.append("Rounds: " + "; ".join("alone %.2f / %.2f, together %s / %s" % (
             r["alone_governed"], r["alone_fixed"], ", ".join("%.2f" % v for v in r["pair_governed"]),
             ", ".join("%.2f" % v for v in r["pair_fixed"])) for r in c["rounds"]) + " (governed / fixed).\n")
+    if "ranks" in result:
+        md += bench_ranks.markdown(result["ranks"], command)
     if "stages" in result:
         md.append("## Stages (Google Benchmark, one thread)\n")
         ctx = result.get("benchmark_context", {})
@@ -518,36 +526,72 @@ def report(result, path):
             md.append("| %s | %.1f | %.2f | %s |" % (r["name"], r["us"], r["items_per_second"] / 1e6,
                                                    "%.1f" % (r["pairs_per_second"] / 1e6) if r["pairs_per_second"] else ""))
         md.append("")
+    text = "\n".join(md) + "\n"
+    if merge and os.path.exists(path):
+        text = merged(open(path).read(), text, command, m)
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:
-        f.write("\n".join(md) + "\n")
+        f.write(text)
     print("wrote " + path)
+
+
+def split_sections(text):
+    """(head, [(title, body)]) of a markdown file at its '## ' headings."""
+    parts = re.split(r"^(## .*)$", text, flags=re.M)
+    return parts[0], [(parts[k], parts[k + 1]) for k in range(1, len(parts), 2)]
+
+
+def merged(old, new, command, machine):
+    """The old file with the sections of the new one put in place (same heading) or added before
+    the stages section; each one carried over says which run measured it."""
+    head, old_sections = split_sections(old)
+    _, new_sections = split_sections(new)
+    fresh = dict(new_sections)
+    note = ("\n(This section: `%s`, %s, commit %s; the rest of the file comes from the run named at the top.)\n"
+            % (command, machine.get("date"), machine.get("commit")))
+    out, placed = [], set()
+    for title, body in old_sections:
+        if title in fresh and title not in placed:
+            out.append((title, fresh[title].rstrip("\n") + "\n" + note + "\n"))
+            placed.add(title)
+        elif title not in fresh:
+            out.append((title, body))
+    at = next((k for k, (title, _) in enumerate(out) if title.startswith("## Stages")), len(out))
+    for title, body in new_sections:
+        if title not in placed:
+            out.insert(at, (title, body.rstrip("\n") + "\n" + note + "\n"))
+            at += 1
+    return head + "".join(title + body for title, body in out)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--rheo", default=os.path.join(ROOT, "build", "rheo"))
     ap.add_argument("--bench", default=os.path.join(ROOT, "build", "tests", "rheo_bench"))
+    ap.add_argument("--mpi-rheo", default=os.path.join(ROOT, "build-mpi", "rheo"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "benchmark"))
     ap.add_argument("--docs", default=os.path.join(ROOT, "docs", "performance.md"))
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--baseline", help="an older rheo to compare with in the reference section (same runs, alternating)")
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--only", default="reference,threads,scale,pysph,stages")
+    default_sections = "reference,threads,scale,pysph,ranks,stages"
+    ap.add_argument("--only", default=default_sections)
     args = ap.parse_args()
     args.rheo = os.path.abspath(args.rheo)
+    args.mpi_rheo = os.path.abspath(args.mpi_rheo)
     if args.baseline:
         args.baseline = os.path.abspath(args.baseline)
     os.makedirs(args.out, exist_ok=True)
     result = {"machine": machine()}
     sections = {"stages": section_stages, "reference": section_reference, "threads": section_threads,
-                "scale": section_scale, "pysph": section_pysph, "contention": section_contention}
+                "scale": section_scale, "pysph": section_pysph, "contention": section_contention,
+                "ranks": lambda a, r: bench_ranks.section(a, r, sys.modules[__name__])}
     for name in args.only.split(","):
         print("benchmark: %s" % name, flush=True)
         sections[name](args, result)
         with open(os.path.join(args.out, "benchmark.json"), "w") as f:
             json.dump(result, f, indent=1)
-    report(result, args.docs)
+    report(result, args.docs, merge=args.only != default_sections)
 
 
 if __name__ == "__main__":

@@ -117,7 +117,7 @@ double ExactSum::value() const {
 namespace {
 class Clock {
  public:
-  explicit Clock(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  Clock(double& total, std::uint64_t& calls) : total_(total), start_(std::chrono::steady_clock::now()) { ++calls; }
   ~Clock() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   Clock(const Clock&) = delete;
   Clock& operator=(const Clock&) = delete;
@@ -160,7 +160,7 @@ void Comm::abort(int code) {
 
 double Comm::max(double x) const {
   if (size_ == 1) return x;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   double r = x;
   MPI_Allreduce(&x, &r, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return r;
@@ -168,7 +168,7 @@ double Comm::max(double x) const {
 
 double Comm::min(double x) const {
   if (size_ == 1) return x;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   double r = x;
   MPI_Allreduce(&x, &r, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
   return r;
@@ -176,7 +176,7 @@ double Comm::min(double x) const {
 
 std::int64_t Comm::sum(std::int64_t x) const {
   if (size_ == 1) return x;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   std::int64_t r = x;
   MPI_Allreduce(&x, &r, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
   return r;
@@ -184,7 +184,7 @@ std::int64_t Comm::sum(std::int64_t x) const {
 
 std::int64_t Comm::min(std::int64_t x) const {
   if (size_ == 1) return x;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   std::int64_t r = x;
   MPI_Allreduce(&x, &r, 1, MPI_INT64_T, MPI_MIN, MPI_COMM_WORLD);
   return r;
@@ -192,13 +192,13 @@ std::int64_t Comm::min(std::int64_t x) const {
 
 void Comm::min(std::vector<double>& v) const {
   if (size_ == 1 || v.empty()) return;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
 }
 
 void Comm::sum(std::vector<std::int64_t>& v) const {
   if (size_ == 1 || v.empty()) return;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
 }
 
@@ -206,7 +206,7 @@ double Comm::sum(const ExactSum& s) const {
   if (size_ == 1) return s.value();
   auto digits = s.canonical();  // each digit below 2^32: a sum over 2^31 ranks fits
   {
-    Clock c(seconds_);
+    Clock c(seconds_, collectives_);
     MPI_Allreduce(MPI_IN_PLACE, digits.data(), static_cast<int>(digits.size()), MPI_INT64_T, MPI_SUM,
                   MPI_COMM_WORLD);
   }
@@ -215,7 +215,7 @@ double Comm::sum(const ExactSum& s) const {
 
 std::string Comm::broadcast(const std::string& text, int from) const {
   if (size_ == 1) return text;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   auto n = static_cast<std::int64_t>(text.size());
   MPI_Bcast(&n, 1, MPI_INT64_T, from, MPI_COMM_WORLD);
   std::string out = rank_ == from ? text : std::string(static_cast<std::size_t>(n), '\0');
@@ -228,7 +228,7 @@ void Comm::exchange(const std::vector<char>& send, int to, std::vector<char>& re
     recv = send;
     return;
   }
-  Clock c(seconds_);
+  Clock c(seconds_, messages_);
   const int dest = to < 0 ? MPI_PROC_NULL : to, source = from < 0 ? MPI_PROC_NULL : from;
   std::uint64_t n_send = send.size(), n_recv = 0;
   MPI_Sendrecv(&n_send, 1, MPI_UINT64_T, dest, 1, &n_recv, 1, MPI_UINT64_T, source, 1, MPI_COMM_WORLD,
@@ -254,7 +254,7 @@ void Comm::all_to_all(const std::vector<std::vector<char>>& send, std::vector<ch
     recv = send.empty() ? std::vector<char>{} : send[0];
     return;
   }
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   const auto P = static_cast<std::size_t>(size_);
   std::vector<int> n_send(P), n_recv(P), off_send(P), off_recv(P);
   std::vector<char> flat;
@@ -277,7 +277,7 @@ void Comm::all_to_all(const std::vector<std::vector<char>>& send, std::vector<ch
 
 std::vector<char> Comm::gather(const std::vector<char>& bytes) const {
   if (size_ == 1) return bytes;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   const auto P = static_cast<std::size_t>(size_);
   const auto n = static_cast<std::int64_t>(bytes.size());
   std::vector<std::int64_t> counts(P);
@@ -299,7 +299,7 @@ std::vector<char> Comm::gather(const std::vector<char>& bytes) const {
 
 std::vector<char> Comm::all_gather(const std::vector<char>& bytes) const {
   if (size_ == 1) return bytes;
-  Clock c(seconds_);
+  Clock c(seconds_, collectives_);
   const auto P = static_cast<std::size_t>(size_);
   int n = static_cast<int>(bytes.size());
   std::vector<int> counts(P), offsets(P);
@@ -316,7 +316,9 @@ std::vector<char> Comm::all_gather(const std::vector<char>& bytes) const {
 }
 
 void Comm::barrier() const {
-  if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+  if (size_ == 1) return;
+  Clock c(seconds_, collectives_);
+  MPI_Barrier(MPI_COMM_WORLD);
 }
 
 #else  // one process: every collective is the identity

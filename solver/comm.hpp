@@ -39,6 +39,22 @@ class ExactSum {
   std::int64_t since_carry_ = 0;
 };
 
+// What a rank's communication came to (Comm::tally), added up over a span of the run.
+struct CommTally {
+  double seconds = 0.0;
+  std::uint64_t bytes = 0, exchanges = 0, collectives = 0;
+  CommTally& operator+=(const CommTally& o) {
+    seconds += o.seconds;
+    bytes += o.bytes;
+    exchanges += o.exchanges;
+    collectives += o.collectives;
+    return *this;
+  }
+  CommTally operator-(const CommTally& o) const {
+    return {seconds - o.seconds, bytes - o.bytes, exchanges - o.exchanges, collectives - o.collectives};
+  }
+};
+
 class Comm {
  public:
   // The processes of this run (the world communicator). Single-process until init().
@@ -79,15 +95,19 @@ class Comm {
   std::vector<char> all_gather(const std::vector<char>& bytes) const;
   void barrier() const;
 
-  // Seconds spent in the calls above (the communication share in the stage table), and bytes
-  // this rank sent.
+  // Seconds spent in the calls above (the communication share in the stage table), bytes this
+  // rank sent, exchanges with another rank (each a message of sizes and one of values) and
+  // collective calls (reductions, broadcasts, gathers: about log2(ranks) message latencies each).
   double seconds() const { return seconds_; }
   std::uint64_t bytes_sent() const { return bytes_sent_; }
+  std::uint64_t exchanges() const { return messages_; }
+  std::uint64_t collectives() const { return collectives_; }
+  CommTally tally() const { return {seconds_, bytes_sent_, messages_, collectives_}; }
 
  private:
   int rank_ = 0, size_ = 1;
   mutable double seconds_ = 0.0;
-  mutable std::uint64_t bytes_sent_ = 0;
+  mutable std::uint64_t bytes_sent_ = 0, messages_ = 0, collectives_ = 0;
 };
 
 }  // namespace rheo

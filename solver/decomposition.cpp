@@ -11,10 +11,26 @@
 namespace rheo {
 
 namespace {
-int weight(const Particles& p, std::size_t i) {
+std::int64_t weight(const Particles& p, std::size_t i, const std::vector<std::int64_t>& cost) {
+  if (!cost.empty()) return cost[i];
   return p.motion[i] == Motion::fixed ? Decomposition::kWeightFixed : Decomposition::kWeightFree;
 }
 }  // namespace
+
+std::vector<std::int64_t> pair_costs(const Particles& p, const NeighborList& nl) {
+  std::vector<std::int64_t> cost(p.n_local);
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    std::int64_t c = 0;
+    if (p.motion[i] != Motion::fixed) {
+      c = static_cast<std::int64_t>(nl.count(i));
+    } else {
+      const std::uint32_t* js = nl.js(i);
+      for (std::size_t q = nl.begin(i); q < nl.end(i); ++q) c += p.motion[js[q]] != Motion::fixed;
+    }
+    cost[i] = Decomposition::kCostPerParticle + c;
+  }
+  return cost;
+}
 
 Vec Decomposition::lo(const Domain& d) const {
   Vec v = d.lo;
@@ -94,7 +110,8 @@ void Decomposition::choose_grid(const Domain& d, double min_width, int ranks) {
   chosen_ = true;
 }
 
-void Decomposition::balance(const Particles& p, const Domain& d, double min_width, const Comm& comm) {
+void Decomposition::balance(const Particles& p, const Domain& d, double min_width, const Comm& comm,
+                            const std::vector<std::int64_t>& cost) {
   if (!chosen_) choose_grid(d, min_width, comm.size());
   int r = comm.rank();
   for (std::size_t a = 0; a < 3; ++a) {
@@ -113,7 +130,7 @@ void Decomposition::balance(const Particles& p, const Domain& d, double min_widt
     for (std::size_t i = 0; i < p.n_local; ++i) {
       const double f = std::floor((p.x[i][a] - lo) / width);
       const int b = std::isfinite(f) ? static_cast<int>(std::clamp(f, 0.0, kBins - 1.0)) : 0;
-      hist[static_cast<std::size_t>(b)] += weight(p, i);
+      hist[static_cast<std::size_t>(b)] += weight(p, i, cost);
     }
     comm.sum(hist);
     std::int64_t total = 0;
@@ -140,9 +157,9 @@ void Decomposition::balance(const Particles& p, const Domain& d, double min_widt
   }
 }
 
-double Decomposition::imbalance(const Particles& p, const Comm& comm) const {
+double Decomposition::imbalance(const Particles& p, const Comm& comm, const std::vector<std::int64_t>& cost) const {
   std::int64_t w = 0;
-  for (std::size_t i = 0; i < p.n_local; ++i) w += weight(p, i);
+  for (std::size_t i = 0; i < p.n_local; ++i) w += weight(p, i, cost);
   const double most = comm.max(static_cast<double>(w));
   const double mean = static_cast<double>(comm.sum(w)) / comm.size();
   return mean > 0.0 ? most / mean : 1.0;

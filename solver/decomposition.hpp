@@ -14,12 +14,16 @@
 namespace rheo {
 
 struct Domain;
+class NeighborList;
 
 class Decomposition {
  public:
-  // Cost weights in the balance: a fixed particle (a wall) skips most pair work (12 : 1 measured
-  // better than 4 : 1 on the 3D dam break at 1e5 particles, docs/scaling.md).
+  // Cost weights in the balance before the first neighbour lists (pair_costs after): a fixed
+  // particle (a wall) skips most pair work.
   static constexpr int kWeightFree = 12, kWeightFixed = 1;
+  // pair_costs: a particle's own work, in pair visits (4 balanced the 3D dam break's two ranks
+  // to 1-2 % of their computing time, 16 left 7-13 %: docs/design-measurements.md).
+  static constexpr int kCostPerParticle = 4;
 
   int ranks() const { return grid_[0] * grid_[1] * grid_[2]; }
   int grid(int axis) const { return grid_[static_cast<std::size_t>(axis)]; }
@@ -39,9 +43,11 @@ class Decomposition {
   // Chooses the grid (the first time) and places the cuts so that each brick's weighted count
   // is as even as the grid allows, with every brick at least min_width wide. Collective. Throws
   // InputError when the domain cannot hold comm.size() bricks of that width.
-  void balance(const Particles& p, const Domain& d, double min_width, const Comm& comm);
+  // `cost`: one weight per owned particle (pair_costs); empty: kWeightFree, kWeightFixed.
+  void balance(const Particles& p, const Domain& d, double min_width, const Comm& comm,
+               const std::vector<std::int64_t>& cost = {});
   // Largest brick weight over the mean (1: perfectly even). Collective.
-  double imbalance(const Particles& p, const Comm& comm) const;
+  double imbalance(const Particles& p, const Comm& comm, const std::vector<std::int64_t>& cost = {}) const;
   bool balanced_once() const { return chosen_; }
   const std::vector<double>& cuts(int axis) const { return cuts_[static_cast<std::size_t>(axis)]; }
 
@@ -52,6 +58,12 @@ class Decomposition {
   std::array<std::vector<double>, 3> cuts_;
   bool chosen_ = false;
 };
+
+// What each owned particle costs a step, in pair visits, from its row of the current lists: a
+// free particle visits all its pairs in every pair pass; a fixed one (a wall) only its pairs
+// with free particles (the wall pass; its pairs with other walls are never refiltered), plus a
+// per-particle share (integration, halo, neighbour search) for both.
+std::vector<std::int64_t> pair_costs(const Particles& p, const NeighborList& nl);
 
 // Sends every owned particle that lies outside this rank's brick to the rank whose brick holds
 // it, and receives those that now belong here (appended after the owned ones, in rank order).

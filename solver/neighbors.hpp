@@ -114,6 +114,8 @@ class NeighborList {
   std::uint32_t j(std::size_t i, std::size_t q) const { return cand_j_[cand_offset_[i] + (q - offset_[i])]; }
 
   std::size_t pairs() const { return offset_.empty() ? 0 : offset_.back(); }
+  // Particles with a row (the owned ones at the last build or refilter).
+  std::size_t rows() const { return offset_.empty() ? 0 : offset_.size() - 1; }
   // Changes whenever the pairs may have (every build and refilter), for caches of list facts;
   // unique across lists (a process-wide counter), so a cache never mistakes one list for another.
   std::uint64_t version() const { return version_; }

@@ -98,7 +98,7 @@ void Simulation::refresh_halo() {
   st_.halo.refresh(st_.p, *st_.comm);
 }
 
-void Simulation::rebuild_neighbors(bool force) {
+void Simulation::rebuild_neighbors(bool renumbered, bool rebalance) {
   ScopedTimer t(timers_, "neighbors");
   Particles& p = st_.p;
   const double h = st_.kernel.support();
@@ -111,7 +111,7 @@ void Simulation::rebuild_neighbors(bool force) {
   // every step the list the effects see is refiltered to the pairs within h.
   const double skin = numerics_.neighbor_skin * h;
   const Comm& comm = *st_.comm;
-  if (!force && skin > 0.0 && x_at_build_.size() == p.n_local) {
+  if (!renumbered && !rebalance && skin > 0.0 && x_at_build_.size() == p.n_local) {
     double max2 = 0.0;
     const auto n = static_cast<std::ptrdiff_t>(p.n_local);
 #pragma omp parallel for schedule(static) reduction(max : max2)
@@ -125,6 +125,11 @@ void Simulation::rebuild_neighbors(bool force) {
       return;
     }
   }
+  // What each particle cost since the last build, from its row in the lists (read before the
+  // halo goes). Not after a removal, which renumbered the particles (`renumbered` is the same
+  // on every rank, so all weigh alike).
+  std::vector<std::int64_t> cost;
+  if (comm.size() > 1 && !renumbered && st_.neighbors.rows() == p.n_local) cost = pair_costs(p, st_.neighbors);
   p.drop_halo();
   for (std::size_t i = 0; i < p.n_local; ++i) st_.domain.wrap(p.x[i]);
   if (comm.size() > 1) {
@@ -132,8 +137,8 @@ void Simulation::rebuild_neighbors(bool force) {
     // counts have drifted apart (or at every build, with a tolerance of 0).
     Decomposition& dec = st_.decomposition;
     ScopedTimer migration(timers_, "migration");
-    if (!dec.balanced_once() || dec.imbalance(p, comm) > 1.0 + numerics_.rebalance_tolerance) {
-      dec.balance(p, st_.domain, h + skin, comm);
+    if (!dec.balanced_once() || rebalance || dec.imbalance(p, comm, cost) > 1.0 + numerics_.rebalance_tolerance) {
+      dec.balance(p, st_.domain, h + skin, comm, cost);
       ++rebalances_;
     }
     migrate(p, dec, comm);
@@ -320,6 +325,12 @@ void Simulation::setup() {
   const double start = omp_get_wtime();
   distribute();
   rebuild_neighbors(true);
+  // The first bricks weigh particles by kind; placed again by what each costs in these lists
+  // (a build the serial run does not make, so not counted: the counts agree).
+  if (st_.comm->size() > 1 && needs_neighbors_) {
+    rebuild_neighbors(false, true);
+    --builds_;
+  }
   for (auto& e : effects_) e->initialize(st_);
   compute_forces();
   choose_dt();
@@ -331,6 +342,8 @@ void Simulation::setup() {
 }
 
 void Simulation::step() {
+  const double start = omp_get_wtime();
+  const CommTally comm_start = st_.comm->tally();
   Particles& p = st_.p;
   const double dt = st_.dt;
   const bool density = density_in_kicks_ && !p.drho.empty();
@@ -390,6 +403,8 @@ void Simulation::step() {
     ScopedTimer t(timers_, "dt control");
     choose_dt();
   }
+  step_seconds_ += omp_get_wtime() - start;
+  step_comm_ += st_.comm->tally() - comm_start;
 }
 
 bool Simulation::finished() const {

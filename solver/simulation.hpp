@@ -34,8 +34,8 @@ struct NumericsSettings {
   // the results are the same bit for bit (tests/unit/test_fast_paths.cpp).
   bool bulk_fast_path = true;
   // Several ranks: the bricks are placed anew at a neighbour build when the largest brick's
-  // weighted particle count exceeds the mean by more than this fraction (0: at every build).
-  double rebalance_tolerance = 0.1;
+  // cost (pair_costs) exceeds the mean by more than this fraction (0: at every build).
+  double rebalance_tolerance = 0.05;
 };
 
 // Wall-clock seconds spent in each stage or effect, in the order first seen. A timed section
@@ -113,6 +113,10 @@ class Simulation {
   std::int64_t particle_steps() const { return particle_steps_; }
   // Neighbour-list entries (ordered pairs within the support) summed over this process's steps.
   double pair_steps() const { return pair_steps_; }
+  // This rank's seconds inside step(), and its communication in them (the seconds include
+  // waiting for other ranks): the difference, compared over ranks, shows the load balance.
+  double step_seconds() const { return step_seconds_; }
+  const CommTally& step_comm() const { return step_comm_; }
   int neighbor_builds() const { return builds_; }
   // What the lists store per pair for this scene's kernel (NeighborList::build, compact).
   std::function<void(const double*, float*, double*, std::size_t)> kernel_factors() const;
@@ -128,7 +132,10 @@ class Simulation {
   // Keeps this rank's share of the particles every rank has read (every rank-th), returning
   // their indices.
   std::vector<std::size_t> distribute();
-  void rebuild_neighbors(bool force = false);
+  // Builds the lists anew when the skin is used up; always when `renumbered` (particles were
+  // removed: the lists' indices are stale) or `rebalance` (the bricks are placed again, by what
+  // each particle cost in the current lists).
+  void rebuild_neighbors(bool renumbered = false, bool rebalance = false);
   // What is wrong with owned particle i (the health check's message).
   std::string unhealthy(std::size_t i) const;
   void build_lists();
@@ -155,6 +162,8 @@ class Simulation {
   StageTimers timers_;
   std::int64_t particle_steps_ = 0;
   double pair_steps_ = 0.0;
+  double step_seconds_ = 0.0;
+  CommTally step_comm_;
   double time_origin_ = 0.0;
   std::int64_t step_origin_ = 0;
   std::size_t initial_particles_ = 0;
