@@ -26,6 +26,7 @@ RHEO_EFFECT(body_force)
 #if RHEO_WITH_THERMAL_SOLIDS
 RHEO_EFFECT(heat_conduction)
 RHEO_EFFECT(heating)
+RHEO_EFFECT(surface_heat)
 #endif
 RHEO_EFFECT(shifting)
 RHEO_EFFECT(continuity)

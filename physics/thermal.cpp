@@ -131,6 +131,94 @@ void Heating::force(State& st) {
   });
 }
 
+bool SurfaceHeat::heated(const Particles& p, std::size_t i) const {
+  if (p.hold_T[i]) return false;
+  if (!p.surface.empty() && p.surface[i] == SurfaceClass::bulk) return false;
+  return s_.materials.empty() || std::find(s_.materials.begin(), s_.materials.end(), p.material[i]) != s_.materials.end();
+}
+
+void SurfaceHeat::force(State& st) {
+  Particles& p = st.p;
+  const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
+  area_.assign(p.n_local, 0.0);
+  std::vector<double> q_in(p.n_local, 0.0), q_out(p.n_local, 0.0);
+  for_each_owned(p, [&](std::size_t i) {
+    if (!heated(p, i)) return;
+    Vec g = Vec::Zero();
+    for (std::size_t n = st.neighbors.begin(i); n < st.neighbors.end(i); ++n) {
+      const std::uint32_t j = st.neighbors.j(i, n);
+      const Vec xij = p.x[i] - p.x[j];
+      g += st.volume(j) * grad.factor(n, xij.squaredNorm()) * xij;
+    }
+    const double Vi = st.volume(i);
+    // A splash particle (too few neighbours for a colour gradient) is a droplet: the surface of
+    // a circle or sphere of its volume.
+    const bool splash = !p.surface.empty() && p.surface[i] == SurfaceClass::splash;
+    const double A = !splash ? 2.0 * Vi * g.norm()
+                     : p.dim == 2 ? 2.0 * std::sqrt(M_PI * Vi) : std::cbrt(36.0 * M_PI * Vi * Vi);
+    const double T = p.T[i], T4 = T * T * T * T, Tinf4 = s_.T_inf * s_.T_inf * s_.T_inf * s_.T_inf;
+    const double q = s_.flux + s_.h * (s_.T_inf - T) + s_.emissivity * s_.sigma * (Tinf4 - T4);
+    const double Q = q * A;
+    area_[i] = A;
+    p.de[i] += Q / p.m[i];
+    (Q > 0.0 ? q_in[i] : q_out[i]) = std::abs(Q);
+  });
+  ExactSum in, out;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    in += q_in[i];
+    out += q_out[i];
+  }
+  const double rate_in = st.comm->sum(in), rate_out = st.comm->sum(out);
+  if (!st.comm->root()) return;
+  // The rates of this pass enter e in this step's second half kick and the next step's first:
+  // the step's heat is dt/2 (last pass's rate + this one's). The pass at set-up only records.
+  if (started_) {
+    heat_in_ += 0.5 * st.dt * (rate_in_ + rate_in);
+    heat_out_ += 0.5 * st.dt * (rate_out_ + rate_out);
+  }
+  started_ = true;
+  rate_in_ = rate_in;
+  rate_out_ = rate_out;
+}
+
+void SurfaceHeat::dt_bounds(const State& st, std::vector<DtBound>& b) const {
+  const Particles& p = st.p;
+  double bound = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < std::min(p.n_local, area_.size()); ++i) {
+    if (area_[i] <= 0.0) continue;
+    const double T = std::max(p.T[i], s_.T_inf);
+    const double stiffness = s_.h + 4.0 * s_.emissivity * s_.sigma * T * T * T;  // d(-q)/dT
+    if (stiffness > 0.0) bound = std::min(bound, s_.c_surface * p.m[i] * law(p, i).specific_heat / (area_[i] * stiffness));
+  }
+  b.push_back({"surface_heat", st.comm->min(bound)});
+}
+
+void SurfaceHeat::diagnostics(const State& st, std::vector<double>& d) const {
+  ExactSum area, in, out;
+  for (std::size_t i = 0; i < std::min(st.p.n_local, area_.size()); ++i) area += area_[i];
+  in += heat_in_;
+  out += heat_out_;
+  d.push_back(st.comm->sum(in));
+  d.push_back(st.comm->sum(out));
+  d.push_back(st.comm->sum(area));
+}
+
+void SurfaceHeat::save_state(Diagnostics& d) const {
+  d.emplace_back("heat_in", heat_in_);
+  d.emplace_back("heat_out", heat_out_);
+  d.emplace_back("rate_in", rate_in_);
+  d.emplace_back("rate_out", rate_out_);
+}
+
+void SurfaceHeat::load_state(const Diagnostics& d) {
+  for (const auto& [key, value] : d) {
+    if (key == "heat_in") heat_in_ = value;
+    if (key == "heat_out") heat_out_ = value;
+    if (key == "rate_in") rate_in_ = value;
+    if (key == "rate_out") rate_out_ = value;
+  }
+}
+
 // ---- declarations ------------------------------------------------------------------------
 EffectSpec temperature_spec() {
   EffectSpec s;
@@ -198,6 +286,73 @@ EffectSpec heating_spec() {
   };
   s.create = [](const SceneFacts&, const OptionValues* o, const std::vector<int>&) {
     return std::make_unique<Heating>(o->number("rate"), o->at("materials").materials, o->flag("surface_only"));
+  };
+  return s;
+}
+
+EffectSpec surface_heat_spec() {
+  EffectSpec s;
+  s.name = "surface_heat";
+  s.summary = "Heat through the free surface of chosen materials: a prescribed flux, convection to a surrounding "
+              "temperature and radiation; see [thermal effects](#thermal-effects).";
+  s.options = {number_option("flux", "power/length^2", "0", "Prescribed heat flux into the body per unit area."),
+               number_option("h", "power/(length^2 temperature)", "0",
+                             "Convection coefficient: `h (T_inf - T)` per unit area.").at_least(0),
+               number_option("T_inf", "temperature", "0", "Temperature of the surroundings (convection and radiation)."),
+               number_option("emissivity", "", "0", "Radiation `emissivity sigma (T_inf^4 - T^4)` per unit area; "
+                                                     "temperatures absolute.").at_least(0).at_most(1),
+               number_option("sigma", "power/(length^2 temperature^4)", "5.670374419e-8",
+                             "Stefan-Boltzmann constant in the scene's units (the default is SI).").above(0),
+               materials_option("materials", "Materials whose free surface exchanges heat."),
+               number_option("c_surface", "", "0.25",
+                             "Time-step bound `c_surface m c_v / (A (h + 4 emissivity sigma T^3))`.").above(0).at_most(1)};
+  s.options[0].range_doc = "any";
+  s.options[2].range_doc = "any; `>= 0` with radiation";
+  s.stages = kForce;
+  s.allocates = {Field::thermal};
+  s.reads_from_neighbours = {Field::density};
+  s.pair_sums = true;
+  s.dt_bounds = {"surface_heat"};
+  s.columns = {{"heat_in", "mass length^2/time^2", "heat that entered through the surface so far"},
+               {"heat_out", "mass length^2/time^2", "heat that left through the surface so far"},
+               {"heated_area", "length^(dim-1)", "free-surface area of the chosen materials, sum of A_i"}};
+  s.rules = {{"`surface_heat` with nothing to exchange (flux, h and emissivity all 0)", "`effects.surface_heat`",
+              "flux, h and emissivity are all 0: no heat would cross the surface"},
+             {"`surface_heat` with radiation and `T_inf < 0`", "`effects.surface_heat.T_inf`",
+              "radiation needs absolute temperatures: T_inf must be >= 0"},
+             {"`surface_heat` on the material of a free fluid body (or of any free body with `phase_change`) "
+              "without effect `surface`", "`effects.surface_heat`",
+              "material 'NAME' flows (a free fluid body, or one that can melt): add effect 'surface' so that only "
+              "surface particles exchange heat"}};
+  s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
+    if (o.number("flux") == 0.0 && o.number("h") == 0.0 && o.number("emissivity") == 0.0)
+      r.add("effects.surface_heat", "flux, h and emissivity are all 0: no heat would cross the surface");
+    if (o.number("emissivity") > 0.0 && o.number("T_inf") < 0.0)
+      r.add("effects.surface_heat.T_inf", "radiation needs absolute temperatures: T_inf must be >= 0");
+    if (sc.has("surface")) return;
+    // Particles that flow leave their lattice: a free fluid body, or a free body that can melt.
+    const std::vector<int>& chosen = o.at("materials").materials;
+    for (const BodyFacts& b : sc.bodies) {
+      const bool picked = chosen.empty() || std::find(chosen.begin(), chosen.end(), b.material) != chosen.end();
+      const bool flows = b.motion == Motion::free && (b.phase == Phase::fluid || sc.has("phase_change"));
+      if (picked && flows) {
+        r.add("effects.surface_heat", "material '" + sc.materials[static_cast<std::size_t>(b.material)].name +
+                                          "' flows (a free fluid body, or one that can melt): add effect 'surface' "
+                                          "so that only surface particles exchange heat");
+        return;
+      }
+    }
+  };
+  s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
+    SurfaceHeatSettings set;
+    set.flux = o->number("flux");
+    set.h = o->number("h");
+    set.T_inf = o->number("T_inf");
+    set.emissivity = o->number("emissivity");
+    set.sigma = o->number("sigma");
+    set.c_surface = o->number("c_surface");
+    set.materials = o->at("materials").materials;
+    return std::make_unique<SurfaceHeat>(sc.laws(&Material::thermal), set);
   };
   return s;
 }

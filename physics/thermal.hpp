@@ -1,6 +1,7 @@
 #pragma once
 // Heat and phase (MODEL.md section 8): conduction, temperature from energy with the latent
-// plateau, freezing and melting with the full latent band, volumetric heating.
+// plateau, freezing and melting with the full latent band, volumetric heating, and heat through
+// free surfaces (a prescribed flux, convection, radiation).
 #include <string>
 #include <vector>
 
@@ -105,6 +106,50 @@ class Heating final : public Effect {
   double rate_;
   std::vector<int> materials_;
   bool surface_only_;
+};
+
+// Heat through the free surface of chosen materials: per unit area
+//   q = flux + h (T_inf - T) + emissivity sigma (T_inf^4 - T^4)   (positive: into the body),
+// given to particle i as de_i += q A_i / m_i. A_i, the area i represents, is twice its volume
+// times the gradient of the smoothed colour of all particles,
+//   A_i = 2 V_i | sum_j V_j grad W_ij |,
+// which vanishes where i is surrounded (the lattice sum of grad W is zero) and, across a flat
+// free surface, adds up to the surface's area: the smoothed colour falls from 1 inside to 1/2 at
+// the surface, and the particles inside sample that half of its gradient (the other half lies
+// outside, where no particle is). Particles that touch other particles (a wall, another body)
+// have no area there: heat crosses such contacts by conduction. With `surface` in the scene, its
+// bulk particles have no area (a disordered fluid's colour gradient is not exactly zero), and
+// its splash particles (too few neighbours) that of a circle or sphere of their volume.
+// The heat that entered and left is added up as the integrator applies it (half from this
+// step's rate, half from the last: velocity Verlet), so that thermal energy + heat_out - heat_in
+// stays constant to round-off.
+struct SurfaceHeatSettings {
+  double flux = 0.0, h = 0.0, T_inf = 0.0, emissivity = 0.0, sigma = 5.670374419e-8;
+  double c_surface = 0.25;  // dt bound: c m c_v / (A (h + 4 eps sigma T^3))
+  std::vector<int> materials;  // empty: every material
+};
+
+class SurfaceHeat final : public ThermalEffect {
+ public:
+  SurfaceHeat(std::vector<ThermalLaw> laws, SurfaceHeatSettings s) : ThermalEffect(std::move(laws)), s_(std::move(s)) {}
+  std::string name() const override { return "surface_heat"; }
+  unsigned stages() const override { return kForce; }
+  void allocate(Particles& p) const override { p.allocate(Field::thermal); }
+  void force(State& st) override;
+  void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
+  void diagnostics(const State& st, std::vector<double>& d) const override;
+  void save_state(Diagnostics& d) const override;
+  void load_state(const Diagnostics& d) override;
+  void resume(State&) override { started_ = true; }
+
+ private:
+  bool heated(const Particles& p, std::size_t i) const;
+  SurfaceHeatSettings s_;
+  std::vector<double> area_;  // A_i of the owned particles at the last force pass
+  // Totals over all ranks, kept on the root rank (0 elsewhere, so a checkpoint's sum over
+  // ranks is the total): the heat that entered and left so far, and the last pass's rates.
+  double heat_in_ = 0.0, heat_out_ = 0.0, rate_in_ = 0.0, rate_out_ = 0.0;
+  bool started_ = false;
 };
 
 }  // namespace rheo

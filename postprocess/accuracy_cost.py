@@ -234,6 +234,45 @@ class Stefan:
         return worst
 
 
+class SurfaceFlux:
+    """configs/cooling_block.yaml as a slab 400 long, periodic along y, heated on both faces by a
+    prescribed flux q = 1 (kappa = rho = c_v = 1), against the semi-infinite solution from each face
+    at t = 900: T = 1 + 2 q sqrt(t) [ierfc(x / 2 sqrt t) + ierfc((400 - x) / 2 sqrt t)]."""
+    name, label = "surface_flux", "slab heated by a prescribed surface flux, to t = 900"
+    resolutions = [1.0, 0.75, 0.5]  # spacing; reported as 1/spacing
+    kernels = ["quintic", "wendland_c4"]  # heat conduction and the surface area use the plain kernel
+    metric = "worst |T - T_exact| over the slab, % of the surface rise"
+    options = ["adaptive"]
+    target = 1.0  # %, issue 19
+
+    def scene(self, s, kernel, opts):
+        sc = load("cooling_block.yaml")
+        height = 6.0
+        sc["domain"] = {"lo": [-10.0, 0.0], "hi": [410.0, height], "boundary": ["open", "periodic"]}
+        sc["materials"]["metal"]["conductivity"] = 1.0
+        sc["bodies"][0]["shape"] = {"type": "box", "lo": [0.0, 0.0], "hi": [400.0, height]}
+        sc["bodies"][0]["lattice"]["spacing"] = s
+        sc["effects"]["surface_heat"] = {"flux": 1.0, "sigma": 1.0}
+        sc["effects"]["heat_conduction"] = {"c_heat": 0.1}
+        set_kernel(sc, kernel, s)
+        sc["time"] = {"dt": 0.1 * s * s, "end_time": 900.0}
+        sc["output"] = {"every_time": 900.0, "thermo_every": 1000}
+        apply_options(sc, opts, 0.1 * s * s)
+        if "adaptive" in opts:
+            sc["time"]["dt"] = 0.2 * s * s  # the conduction bound (0.1 s^2) decides
+        return sc
+
+    def error(self, out, s):
+        t, x, d = frames(out)[-1]
+        erfc = np.vectorize(math.erfc)
+
+        def ierfc(u):
+            return np.exp(-u * u) / math.sqrt(math.pi) - u * erfc(u)
+        exact = 1.0 + 2.0 * math.sqrt(t) * (ierfc(x[:, 0] / (2 * math.sqrt(t))) + ierfc((400.0 - x[:, 0]) / (2 * math.sqrt(t))))
+        rise = 2.0 * math.sqrt(t / math.pi)
+        return 100.0 * float(np.max(np.abs(d["temperature"] - exact))) / rise
+
+
 KO = [(0, 1.000), (0.381, 1.111), (0.769, 1.252), (1.153, 1.505), (1.537, 1.892), (1.935, 2.241),
       (2.323, 2.615), (2.719, 3.003), (3.096, 3.624)]
 
@@ -282,7 +321,8 @@ class DamBreak:
         return 100.0 * worst
 
 
-PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), DamBreak()]
+SPACING_LADDERS = ("stefan", "surface_flux")  # ladders given as spacings, reported as 1 / spacing
+PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak()]
 
 
 def study(args):
@@ -308,7 +348,7 @@ def study(args):
                     err = prob.error(out, n)
                 except Exception as e:  # a run that finished but cannot be measured
                     print("  could not measure %s: %s" % (tag, e))
-            resolution = (1.0 / n) if prob.name == "stefan" else n
+            resolution = (1.0 / n) if prob.name in SPACING_LADDERS else n
             th = thermo(out) if os.path.exists(os.path.join(out, "thermo.csv")) else None
             particles = int(th["particles"][0]) if th is not None else 0
             steps = int(th["step"][-1]) if th is not None else 0
@@ -332,9 +372,10 @@ def study(args):
 
 
 def effect_costs(args):
-    """Stage timers of the melt scene (every effect on) and of the fluid-only dam break."""
+    """Stage timers of the melt scene, of the fluid-only dam break and of a radiating melt."""
     out = {}
-    for name, sets in (("melt.yaml", ["time.steps=3000"]), ("dam_break.yaml", ["time.steps=1500"])):
+    for name, sets in (("melt.yaml", ["time.steps=3000"]), ("dam_break.yaml", ["time.steps=1500"]),
+                       ("stability/radiating_splash.yaml", ["time.steps=1500"])):
         d = os.path.join(args.out, "costs", name.split(".")[0])
         cmd = [args.rheo, "run", os.path.join(ROOT, "configs", name), "-o", d, "--force", "-q", "--no-progress",
                "--threads", str(args.threads)]
@@ -488,7 +529,7 @@ def report(args, csv_path, costs, builds=None):
             a.set_ylabel(prob.metric)
             a.grid(True, which="both", alpha=0.3)
         ax[0].set_xlabel("wall time (s)")
-        ax[1].set_xlabel("resolution" + (" (1 / spacing)" if prob.name == "stefan" else " (particles across)"))
+        ax[1].set_xlabel("resolution" + (" (1 / spacing)" if prob.name in SPACING_LADDERS else " (particles across)"))
         ax[0].legend(fontsize=6, ncol=2)
         ax[1].legend(fontsize=7)
         fig.suptitle(prob.label)
@@ -499,8 +540,10 @@ def report(args, csv_path, costs, builds=None):
         md.append("![%s](images/%s)\n" % (prob.name, os.path.basename(png)))
     if costs:
         md.append("## What each effect costs\n")
-        md.append("Stage timers (`log.txt`) of `configs/melt.yaml` (3000 steps, every effect of the solver on) and of "
-                  "`configs/dam_break.yaml` (1500 steps, fluid only), in microseconds per particle-step. A stage that "
+        md.append("Stage timers (`log.txt`) of `configs/melt.yaml` (3000 steps: fluid, heat, phase change, bonds, "
+                  "contact, surface detection, shifting), of `configs/dam_break.yaml` (1500 steps, fluid only) and of "
+                  "`configs/stability/radiating_splash.yaml` (1500 steps: fluid, conduction, heat through the free "
+                  "surface), in microseconds per particle-step. A stage that "
                   "is not in a scene does not appear in its table: it is not run, and its fields are not allocated "
                   "(`Engine.SceneWithoutEffectsDriftsAndAllocatesNothingElse`, and the no-thermal-fields test).\n")
         names = []
@@ -544,7 +587,7 @@ def main():
     ap.add_argument("--docs-dir", default=os.path.join(ROOT, "docs"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="two resolutions per ladder (a smoke test)")
-    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan dam_break)")
+    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from OUT/study.csv")
     ap.add_argument("--keep", action="store_true", help="keep the runs' frames")
     args = ap.parse_args()

@@ -30,6 +30,7 @@ rheo_test_executable(unit_tests unit 300
 rheo_test_executable(validation_tests validation 900
   validation/test_fluid_validation.cpp
   validation/test_thermal_validation.cpp
+  validation/test_surface_heat.cpp
   validation/test_solid_scenes.cpp
 )
 

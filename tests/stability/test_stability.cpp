@@ -667,5 +667,50 @@ TEST(Stability, RK2FreeSurfaceLosesNoParticle) {
   EXPECT_LT(undercount_step, 0) << "rk_fallbacks below the surface count at step " << undercount_step;
 }
 
+// ---- a radiating, splashing melt --------------------------------------------------------------
+TEST(Stability, RadiatingSplashingMelt) {
+  const Scene sc = stability_scene("radiating_splash");
+  const double g = 2e-3, H = 20.0, u_impact = 0.15 + std::sqrt(2 * g * H), band = u_impact + g * H;
+  const double T_inf = 1.0, T0 = 10.0;
+  Guard guard(sc, vec2(0, -g), 1 - band, 1 + band, -1.0);
+  auto balance = [](const Diagnostics& d) {
+    return test::column(d, "thermal_energy") + test::column(d, "heat_out") - test::column(d, "heat_in");
+  };
+  double b0 = 0.0, drift = 0.0, t_min = T0, t_max = T_inf, melt_heat0 = 0.0;
+  std::string first_bound;
+  {
+    auto s0 = make_simulation(sc);
+    s0->setup();
+    b0 = balance(s0->diagnostics());
+    first_bound = s0->active_bound();
+    const Particles& p = s0->state().p;
+    for (std::size_t i = 0; i < p.n_local; ++i)
+      if (p.motion[i] == Motion::free) melt_heat0 += p.m[i] * (p.T[i] - T_inf);
+  }
+  double melt_heat = 0.0;
+  auto sim = test::run(sc, [&](Simulation& s) {
+    guard(s);
+    drift = std::max(drift, std::abs(balance(s.diagnostics()) / b0 - 1.0));
+    const Particles& p = s.state().p;
+    melt_heat = 0.0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      t_min = std::min(t_min, p.T[i]);
+      t_max = std::max(t_max, p.T[i]);
+      if (p.motion[i] == Motion::free) melt_heat += p.m[i] * (p.T[i] - T_inf);
+    }
+  });
+  guard.finish("radiating splash");
+  const Diagnostics d = sim->diagnostics();
+  std::printf("radiating splash: first dt bound '%s'; T in [%.6f, %.6f] (bounds [%g, %g]); energy balance drift "
+              "%.3g; heat out %.4g, in %.4g; the melt kept %.1f %% of its heat above T_inf; t = %.3g\n",
+              first_bound.c_str(), t_min, t_max, T_inf, T0, drift, test::column(d, "heat_out"),
+              test::column(d, "heat_in"), 100 * melt_heat / melt_heat0, sim->state().time);
+  EXPECT_EQ(first_bound, "surface_heat");
+  EXPECT_GE(t_min, T_inf - 1e-9);
+  EXPECT_LE(t_max, T0 + 1e-9);
+  EXPECT_LT(drift, 1e-10);
+  EXPECT_LT(melt_heat, 0.9 * melt_heat0);
+}
+
 }  // namespace
 }  // namespace rheo
