@@ -157,8 +157,16 @@ void SurfaceHeat::force(State& st) {
     const double A = !splash ? 2.0 * Vi * g.norm()
                      : p.dim == 2 ? 2.0 * std::sqrt(M_PI * Vi) : std::cbrt(36.0 * M_PI * Vi * Vi);
     const double T = p.T[i], T4 = T * T * T * T, Tinf4 = s_.T_inf * s_.T_inf * s_.T_inf * s_.T_inf;
-    const double q = s_.flux + s_.h * (s_.T_inf - T) + s_.emissivity * s_.sigma * (Tinf4 - T4);
-    const double Q = q * A;
+    // The exchange with the surroundings, linearly implicit over the step: divided by 1 + dt
+    // lambda, lambda = A k / (m c_v) with k = h + 4 eps sigma max(T, T_inf)^3, at least the
+    // secant slope of q, so a step never carries T past T_inf (a hot particle the flow has just
+    // brought to the surface, at a dt set while it was inside). First order in dt: the dt bound
+    // keeps dt lambda <= c_surface where the surface is known.
+    const double Tmax = std::max(T, s_.T_inf);
+    const double k = s_.h + 4.0 * s_.emissivity * s_.sigma * Tmax * Tmax * Tmax;
+    const double lambda = A * k / (p.m[i] * law(p, i).specific_heat);
+    const double exchange = (s_.h * (s_.T_inf - T) + s_.emissivity * s_.sigma * (Tinf4 - T4)) / (1.0 + st.dt * lambda);
+    const double Q = (s_.flux + exchange) * A;
     area_[i] = A;
     p.de[i] += Q / p.m[i];
     (Q > 0.0 ? q_in[i] : q_out[i]) = std::abs(Q);

@@ -120,6 +120,8 @@ class Heating final : public Effect {
 // have no area there: heat crosses such contacts by conduction. With `surface` in the scene, its
 // bulk particles have no area (a disordered fluid's colour gradient is not exactly zero), and
 // its splash particles (too few neighbours) that of a circle or sphere of their volume.
+// The exchange with the surroundings is linearly implicit over the step (divided by 1 + dt A k /
+// (m c_v), k the largest slope of q), so no step carries a particle past T_inf.
 // The heat that entered and left is added up as the integrator applies it (half from this
 // step's rate, half from the last: velocity Verlet), so that thermal energy + heat_out - heat_in
 // stays constant to round-off.

@@ -235,10 +235,12 @@ class Stefan:
 
 
 class SurfaceFlux:
-    """configs/cooling_block.yaml as a slab 400 long, periodic along y, heated on both faces by a
-    prescribed flux q = 1 (kappa = rho = c_v = 1), against the semi-infinite solution from each face
-    at t = 900: T = 1 + 2 q sqrt(t) [ierfc(x / 2 sqrt t) + ierfc((400 - x) / 2 sqrt t)]."""
-    name, label = "surface_flux", "slab heated by a prescribed surface flux, to t = 900"
+    """configs/cooling_rod.yaml as a slab 200 long, periodic along y, heated on both faces by a
+    prescribed flux q = 1 (kappa = rho = c_v = 1), against the solution from each face at t = 400:
+    T = 1 + 2 q sqrt(t) [ierfc(x / 2 sqrt t) + ierfc((200 - x) / 2 sqrt t)] (the next images, 400
+    away, add 1e-12)."""
+    name, label = "surface_flux", "slab heated by a prescribed surface flux, to t = 400"
+    config = "cooling_rod.yaml"
     resolutions = [1.0, 0.75, 0.5]  # spacing; reported as 1/spacing
     kernels = ["quintic", "wendland_c4"]  # heat conduction and the surface area use the plain kernel
     metric = "worst |T - T_exact| over the slab, % of the surface rise"
@@ -246,17 +248,17 @@ class SurfaceFlux:
     target = 1.0  # %, issue 19
 
     def scene(self, s, kernel, opts):
-        sc = load("cooling_block.yaml")
+        sc = load("cooling_rod.yaml")
         height = 6.0
-        sc["domain"] = {"lo": [-10.0, 0.0], "hi": [410.0, height], "boundary": ["open", "periodic"]}
+        sc["domain"] = {"lo": [-10.0, 0.0], "hi": [210.0, height], "boundary": ["open", "periodic"]}
         sc["materials"]["metal"]["conductivity"] = 1.0
-        sc["bodies"][0]["shape"] = {"type": "box", "lo": [0.0, 0.0], "hi": [400.0, height]}
+        sc["bodies"][0]["shape"] = {"type": "box", "lo": [0.0, 0.0], "hi": [200.0, height]}
         sc["bodies"][0]["lattice"]["spacing"] = s
         sc["effects"]["surface_heat"] = {"flux": 1.0, "sigma": 1.0}
         sc["effects"]["heat_conduction"] = {"c_heat": 0.1}
         set_kernel(sc, kernel, s)
-        sc["time"] = {"dt": 0.1 * s * s, "end_time": 900.0}
-        sc["output"] = {"every_time": 900.0, "thermo_every": 1000}
+        sc["time"] = {"dt": 0.1 * s * s, "end_time": 400.0}
+        sc["output"] = {"every_time": 400.0, "thermo_every": 1000}
         apply_options(sc, opts, 0.1 * s * s)
         if "adaptive" in opts:
             sc["time"]["dt"] = 0.2 * s * s  # the conduction bound (0.1 s^2) decides
@@ -268,7 +270,9 @@ class SurfaceFlux:
 
         def ierfc(u):
             return np.exp(-u * u) / math.sqrt(math.pi) - u * erfc(u)
-        exact = 1.0 + 2.0 * math.sqrt(t) * (ierfc(x[:, 0] / (2 * math.sqrt(t))) + ierfc((400.0 - x[:, 0]) / (2 * math.sqrt(t))))
+        # The far face half a spacing beyond the last lattice column (200 unless s does not divide it).
+        far = float(np.max(x[:, 0])) + 0.5 * s
+        exact = 1.0 + 2.0 * math.sqrt(t) * (ierfc(x[:, 0] / (2 * math.sqrt(t))) + ierfc((far - x[:, 0]) / (2 * math.sqrt(t))))
         rise = 2.0 * math.sqrt(t / math.pi)
         return 100.0 * float(np.max(np.abs(d["temperature"] - exact))) / rise
 
@@ -279,6 +283,7 @@ KO = [(0, 1.000), (0.381, 1.111), (0.769, 1.252), (1.153, 1.505), (1.537, 1.892)
 
 class DamBreak:
     name, label = "dam_break", "water dam break (Koshizuka & Oka), T <= 2.5"
+    config = "dam_break_water.yaml"
     resolutions = [10, 15, 20]  # particles across the column width L
     metric = "worst front error vs Koshizuka & Oka (%)"
     options = ["summation", "shifting", "fixed_dt"]
@@ -335,7 +340,7 @@ def study(args):
         kernels = getattr(prob, "kernels", KERNELS)
         cases = [(n, k, ()) for n in res for k in kernels]
         mid = res[len(res) // 2] if not args.quick else res[-1]
-        default_kernel = load(prob.name + ".yaml" if prob.name != "dam_break" else "dam_break_water.yaml")["kernel"]["type"]
+        default_kernel = load(getattr(prob, "config", prob.name + ".yaml"))["kernel"]["type"]
         cases += [(mid, default_kernel, (o,)) for o in prob.options]
         for n, kernel, opts in cases:
             tag = "%s_%s_%s%s" % (prob.name, str(n).replace(".", "p"), kernel, "".join("_" + o for o in opts))

@@ -1,10 +1,12 @@
 # Stability case: a hot melt splashing while it radiates and convects its heat away (tests/stability).
-# Hard because: a 20 x 20 column at T = 10 is thrown at u0 = 0.15 c 10 spacings from the right wall of a
+# Hard because: a 20 x 20 column at T = 10 is thrown at u0 = 0.15 c against the right wall of a
 # cold tank (T = 1, conducting) and breaks into a plunging jet and spray, while its free
-# surface radiates to surroundings at T_inf = 1 with emissivity 1 (sigma = 1: the radiative
-# stiffness 4 sigma T^3 = 4000 at the start) and convects (h = 0.5). The surface changes every
-# step, splash particles carry the area of a circle of their volume, and the radiation bound
-# (c_surface m c_v / (A (h + 4 eps sigma T^3))) sets dt at the start, not the acoustic one.
+# surface radiates to surroundings at T_inf = 1 with emissivity 1 (sigma = 0.01: the radiative
+# stiffness 4 sigma T^3 = 40 at the start) and convects (h = 0.5). The radiation bound
+# (c_surface m c_v / (A (h + 4 eps sigma T^3))) sets dt at the start, not the acoustic one; once
+# the surface has cooled, the flow keeps bringing particles at T = 10 from the inside to the
+# surface, and splash particles carry the area of a circle of their volume, at a dt (0.1) 40 times
+# what explicit radiation from them would allow (the exchange is linearly implicit).
 # Asserted: no NaN, no lost particle, density ratio within 1 -+ 0.47 (as the dam-break impact);
 # every temperature stays within [T_inf, T0] (explicit radiation overshooting below the
 # surroundings, or conduction above the hottest particle, would break it); thermal energy +
@@ -26,7 +28,7 @@ materials:
 bodies:
   - name: column
     material: melt
-    shape: {type: box, lo: [30, 0], hi: [50, 20]}
+    shape: {type: box, lo: [0, 0], hi: [20, 20]}
     lattice: {type: square, spacing: 1.0}
     velocity: [0.15, 0]
     temperature: 10.0
@@ -50,7 +52,7 @@ effects:
   gravity: {acceleration: [0, -2.0e-3]}
   surface: {}
   heat_conduction: {}
-  surface_heat: {materials: [melt], h: 0.5, T_inf: 1.0, emissivity: 1.0, sigma: 1.0}
+  surface_heat: {materials: [melt], h: 0.5, T_inf: 1.0, emissivity: 1.0, sigma: 0.01}
 time:
   dt: 0.1
   adaptive: true

@@ -171,6 +171,48 @@ TEST(Thermal, SceneWithoutThermalEffectsAllocatesNoThermalFields) {
   EXPECT_EQ(sim->state().p.T.capacity(), 0u);
 }
 
+// surface_heat only where listed: a thermal scene without it has no such effect, no heat_in or
+// heated_area column, and the effect allocates nothing beyond the thermal fields (not even the
+// surface classes it reads when `surface` is listed).
+TEST(Thermal, SurfaceHeatOnlyWhereListed) {
+  auto without = make_simulation(load_scene(test::config("stefan.yaml")));
+  for (const auto& e : without->effects()) EXPECT_NE(e->name(), "surface_heat");
+  EXPECT_FALSE(test::has_column(without->diagnostics(), "heat_in"));
+  auto with = make_simulation(load_scene(test::config("cooling_rod.yaml")));
+  bool found = false;
+  for (const auto& e : with->effects()) found = found || e->name() == "surface_heat";
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(test::has_column(with->diagnostics(), "heated_area"));
+  EXPECT_FALSE(with->state().p.has(Field::surface));
+  EXPECT_EQ(with->state().p.surface.capacity(), 0u);
+  EXPECT_EQ(with->state().p.rho.capacity(), 0u);
+}
+
+// Its rules: something to exchange, absolute temperatures with radiation, and surface detection
+// on a body that flows.
+TEST(Thermal, SurfaceHeatRules) {
+  auto refused = [](const std::vector<std::string>& sets, const std::string& want) {
+    try {
+      load_scene(test::config("cooling_rod.yaml"), sets);
+      ADD_FAILURE() << "accepted: " << want;
+    } catch (const SceneError& e) {
+      ASSERT_EQ(e.messages.size(), 1u);
+      EXPECT_NE(e.messages[0].find(want), std::string::npos) << e.messages[0];
+    }
+  };
+  refused({"effects.surface_heat.h=0"}, "effects.surface_heat: flux, h and emissivity are all 0");
+  refused({"effects.surface_heat.emissivity=0.5", "effects.surface_heat.T_inf=-1"},
+          "effects.surface_heat.T_inf: radiation needs absolute temperatures");
+  refused({"bodies.0.motion=free", "bodies.0.phase=fluid", "materials.metal.sound_speed=1"},
+          "effects.surface_heat: material 'metal' flows");
+  refused({"effects.surface_heat.emissivity=2"}, "effects.surface_heat.emissivity");
+  refused({"effects.surface_heat.h=-1"}, "effects.surface_heat.h");
+  refused({"effects.surface_heat.sigma=0"}, "effects.surface_heat.sigma");
+  refused({"effects.surface_heat.c_surface=0"}, "effects.surface_heat.c_surface");
+  refused({"effects.surface_heat.materials=[steel]"}, "effects.surface_heat.materials");
+  refused({"effects.surface_heat.flux=abc"}, "effects.surface_heat.flux");
+}
+
 TEST(Thermal, PhaseChangeWithoutLatentHeatOrBandIsRefused) {
   const std::string text = std::string(kBox);
   const auto pos = text.find(", latent_heat: 0.5");

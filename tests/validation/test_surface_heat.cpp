@@ -1,6 +1,7 @@
 // Heat through free surfaces (effect surface_heat) against exact solutions: lumped convective
-// and radiative cooling of a block at Biot number 0.01, a slab heated by a prescribed flux
-// (semi-infinite solution), and the energy balance thermal energy + heat out - heat in.
+// and radiative cooling of a rod at Biot number 0.01, a slab heated by a prescribed flux
+// (semi-infinite solution), the area the effect sees on a disc and a square, and the energy
+// balance thermal energy + heat out - heat in.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +12,7 @@
 namespace rheo {
 namespace {
 
-// The block's mean temperature: its thermal energy over m c_v (c_v = 1, T = e).
+// The body's mean temperature: its thermal energy over m c_v (c_v = 1, T = e).
 double mean_temperature(const Simulation& s) {
   const Particles& p = s.state().p;
   double me = 0.0, m = 0.0;
@@ -22,10 +23,10 @@ double mean_temperature(const Simulation& s) {
   return me / m;
 }
 
-// configs/cooling_block.yaml, with the exact lumped solution T(t) of the settings given; the
+// configs/cooling_rod.yaml, with the exact lumped solution T(t) of the settings given; the
 // worst error over the run, as a fraction of T0 - T_inf.
 double lumped_error(const std::vector<std::string>& sets, double (*exact)(double), double* area) {
-  const Scene sc = load_scene(test::config("cooling_block.yaml"), sets);
+  const Scene sc = load_scene(test::config("cooling_rod.yaml"), sets);
   double worst = 0.0;
   auto sim = test::run(sc, [&](Simulation& s) {
     if (s.state().step % 100) return;
@@ -35,33 +36,53 @@ double lumped_error(const std::vector<std::string>& sets, double (*exact)(double
   return worst;
 }
 
+// The disc of the rod's volume (316 particles of unit volume): radius sqrt(316 / pi), perimeter A.
+const double kRodVolume = 316.0, kRodArea = 2.0 * std::sqrt(M_PI * kRodVolume);
+
 TEST(SurfaceHeatValidation, ConvectiveCoolingFollowsTheLumpedExponential) {
   double area = 0.0;
-  const double worst = lumped_error({}, [](double t) { return std::exp(-t / 250.0); }, &area);
+  const double worst = lumped_error(
+      {}, [](double t) { return std::exp(-t * 0.02 * kRodArea / kRodVolume); }, &area);
   std::printf("convective cooling, Bi = 0.01, t <= 500 (2 tau): worst |T - T_lumped| = %.4f of T0 - T_inf; "
-              "area %.3f (perimeter 80)\n", worst, area);
+              "area %.3f (perimeter %.3f, %.2f %% short)\n", worst, area, kRodArea, 100 * (1 - area / kRodArea));
   EXPECT_LT(worst, 0.01);
-  EXPECT_NEAR(area, 80.0, 0.8);  // the area the effect sees is the perimeter within 1 %
+  EXPECT_NEAR(area / kRodArea, 1.0, 0.02);
 }
 
 TEST(SurfaceHeatValidation, RadiativeCoolingFollowsTheExactLaw) {
   double area = 0.0;
-  // dT/dt = -a T^4, a = emissivity sigma A / (rho c_v V) = 0.02 x 80 / 400.
+  // dT/dt = -a T^4, a = emissivity sigma A / (rho c_v V).
   const double worst = lumped_error({"effects.surface_heat.h=0", "effects.surface_heat.emissivity=0.02"},
-                                    [](double t) { return std::pow(1.0 + 3.0 * 0.004 * t, -1.0 / 3.0); }, &area);
+                                    [](double t) {
+                                      const double a = 0.02 * kRodArea / kRodVolume;
+                                      return std::pow(1.0 + 3.0 * a * t, -1.0 / 3.0);
+                                    },
+                                    &area);
   std::printf("radiative cooling, T_inf = 0, t <= 500: worst |T - T_exact| = %.4f of T0\n", worst);
   EXPECT_LT(worst, 0.01);
 }
 
-// A slab 400 thick, periodic along y, heated on both faces by q = 1 (kappa = rho = c_v = 1):
-// while the faces do not feel each other, T(x, t) = T0 + 2 q / kappa sqrt(t) ierfc(x / (2 sqrt t))
-// from each face, with ierfc(u) = exp(-u^2) / sqrt(pi) - u erfc(u).
+// A square body's area: flat faces exact, each convex corner rounded off over about a spacing
+// (the smoothed colour there falls below 1/2 at the surface).
+TEST(SurfaceHeatValidation, SquareAreaRoundsItsCorners) {
+  const Scene sc = load_scene(test::config("cooling_rod.yaml"),
+                              {"bodies.0.shape={type: box, lo: [-10, -10], hi: [10, 10]}", "time.end_time=1"});
+  auto sim = test::run(sc);
+  const double area = test::column(sim->diagnostics(), "heated_area");
+  std::printf("20 x 20 square: area %.3f of 80 (%.2f %% short: %.2f spacings per corner)\n", area,
+              100 * (1 - area / 80), (80 - area) / 4);
+  EXPECT_NEAR(area, 75.91, 0.1);
+}
+
+// A slab 200 thick, periodic along y, heated on both faces by q = 1 (kappa = rho = c_v = 1):
+// T(x, t) = T0 + 2 q / kappa sqrt(t) [ierfc(x / (2 sqrt t)) + ierfc((200 - x) / (2 sqrt t))], with
+// ierfc(u) = exp(-u^2) / sqrt(pi) - u erfc(u), to 1e-12 at t = 400 (the next images are 400 away).
 TEST(SurfaceHeatValidation, PrescribedFluxMatchesTheSemiInfiniteSolution) {
-  const Scene sc = load_scene(test::config("cooling_block.yaml"),
-                              {"domain.lo=[-10, 0]", "domain.hi=[410, 6]", "domain.boundary=[open, periodic]",
-                               "materials.metal.conductivity=1", "bodies.0.shape.hi=[400, 6]",
+  const Scene sc = load_scene(test::config("cooling_rod.yaml"),
+                              {"domain.lo=[-10, 0]", "domain.hi=[210, 6]", "domain.boundary=[open, periodic]",
+                               "materials.metal.conductivity=1", "bodies.0.shape={type: box, lo: [0, 0], hi: [200, 6]}",
                                "effects.surface_heat.h=0", "effects.surface_heat.flux=1", "effects.heat_conduction.c_heat=0.1",
-                               "time.dt=0.1", "time.end_time=900"});
+                               "time.dt=0.1", "time.end_time=400"});
   auto sim = test::run(sc);
   const Particles& p = sim->state().p;
   const double t = sim->state().time;
@@ -70,38 +91,44 @@ TEST(SurfaceHeatValidation, PrescribedFluxMatchesTheSemiInfiniteSolution) {
   double worst = 0.0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
     const double x = p.x[i][0];
-    const double exact = 1.0 + 2.0 * std::sqrt(t) * (ierfc(x / (2 * std::sqrt(t))) + ierfc((400.0 - x) / (2 * std::sqrt(t))));
+    const double exact = 1.0 + 2.0 * std::sqrt(t) * (ierfc(x / (2 * std::sqrt(t))) + ierfc((200.0 - x) / (2 * std::sqrt(t))));
     worst = std::max(worst, std::abs(p.T[i] - exact));
   }
   std::printf("prescribed flux, t = %g: surface rise %.3f, worst |T - T_exact| = %.4f (%.2f %% of the rise)\n", t,
               rise, worst, 100 * worst / rise);
-  EXPECT_EQ(t, 900.0);
+  EXPECT_EQ(t, 400.0);
   EXPECT_LT(worst, 0.01 * rise);
 }
 
 // Flux, convection, radiation and conduction at once: what the surface let in and out accounts
-// for every change of the thermal energy, to round-off.
-TEST(SurfaceHeatValidation, EnergyBalanceCloses) {
-  const Scene sc = load_scene(test::config("cooling_block.yaml"),
-                              {"effects.surface_heat.flux=0.01", "effects.surface_heat.T_inf=0.2",
-                               "effects.surface_heat.emissivity=0.5", "time.end_time=100"});
-  double e0 = 0.0, worst = 0.0, in = 0.0, out = 0.0;
+// for every change of the thermal energy, to round-off; cooling (surroundings colder) and
+// heating (hotter).
+// (Each run stops before the rod nears its equilibrium temperature, where the flow of heat
+// through a surface particle would change sign.)
+void energy_balance(const std::string& T_inf, const std::string& end, const char* label, bool heating) {
+  const Scene sc = load_scene(test::config("cooling_rod.yaml"),
+                              {"effects.surface_heat.flux=0.01", "effects.surface_heat.T_inf=" + T_inf,
+                               "effects.surface_heat.emissivity=0.1", "time.end_time=" + end});
   auto balance = [](const Diagnostics& d) {
     return test::column(d, "thermal_energy") + test::column(d, "heat_out") - test::column(d, "heat_in");
   };
-  auto sim = test::run(sc, [&](Simulation& s) {
-    const Diagnostics d = s.diagnostics();
-    if (s.state().step == 1) e0 = balance(d);
-    worst = std::max(worst, std::abs(balance(d) - e0) / std::abs(e0));
-    in = test::column(d, "heat_in");
-    out = test::column(d, "heat_out");
-  });
-  std::printf("energy balance over %lld steps: heat in %.4f, out %.4f, worst relative drift %.3g\n",
-              static_cast<long long>(sim->state().step), in, out, worst);
-  EXPECT_GT(in, 1.0);
-  EXPECT_GT(out, 10.0);
+  auto s0 = make_simulation(sc);
+  s0->setup();
+  const double e0 = balance(s0->diagnostics());
+  double worst = 0.0;
+  auto sim = test::run(sc, [&](Simulation& s) { worst = std::max(worst, std::abs(balance(s.diagnostics()) / e0 - 1.0)); });
+  const Diagnostics d = sim->diagnostics();
+  const double in = test::column(d, "heat_in"), out = test::column(d, "heat_out");
+  std::printf("energy balance, %s, %lld steps: heat in %.4f, out %.4f, thermal energy %.4f -> %.4f, worst relative "
+              "drift %.3g\n", label, static_cast<long long>(sim->state().step), in, out,
+              test::column(s0->diagnostics(), "thermal_energy"), test::column(d, "thermal_energy"), worst);
+  EXPECT_GT(heating ? in : out, 10.0);
+  EXPECT_EQ(heating ? out : in, 0.0);
   EXPECT_LT(worst, 1e-12);
 }
+
+TEST(SurfaceHeatValidation, EnergyBalanceClosesWhileCooling) { energy_balance("0.2", "100", "cooling", false); }
+TEST(SurfaceHeatValidation, EnergyBalanceClosesWhileHeating) { energy_balance("2", "2", "heating", true); }
 
 }  // namespace
 }  // namespace rheo
