@@ -32,6 +32,6 @@ effects:
   surface_heat: {h: 0.02, T_inf: 0.0, sigma: 1.0}
 time:
   dt: 0.02
-  end_time: 500.0
+  steps: 25000    # t = 500, two decay times
 output:
-  every_time: 25.0
+  every_steps: 1250

@@ -66,7 +66,7 @@ TEST(SurfaceHeatValidation, RadiativeCoolingFollowsTheExactLaw) {
 // (the smoothed colour there falls below 1/2 at the surface).
 TEST(SurfaceHeatValidation, SquareAreaRoundsItsCorners) {
   const Scene sc = load_scene(test::config("cooling_rod.yaml"),
-                              {"bodies.0.shape={type: box, lo: [-10, -10], hi: [10, 10]}", "time.end_time=1"});
+                              {"bodies.0.shape={type: box, lo: [-10, -10], hi: [10, 10]}", "time.steps=50"});
   auto sim = test::run(sc);
   const double area = test::column(sim->diagnostics(), "heated_area");
   std::printf("20 x 20 square: area %.3f of 80 (%.2f %% short: %.2f spacings per corner)\n", area,
@@ -82,7 +82,7 @@ TEST(SurfaceHeatValidation, PrescribedFluxMatchesTheSemiInfiniteSolution) {
                               {"domain.lo=[-10, 0]", "domain.hi=[210, 6]", "domain.boundary=[open, periodic]",
                                "materials.metal.conductivity=1", "bodies.0.shape={type: box, lo: [0, 0], hi: [200, 6]}",
                                "effects.surface_heat.h=0", "effects.surface_heat.flux=1", "effects.heat_conduction.c_heat=0.1",
-                               "time.dt=0.1", "time.end_time=400"});
+                               "time.dt=0.1", "time.steps=4000"});
   auto sim = test::run(sc);
   const Particles& p = sim->state().p;
   const double t = sim->state().time;
@@ -105,10 +105,10 @@ TEST(SurfaceHeatValidation, PrescribedFluxMatchesTheSemiInfiniteSolution) {
 // heating (hotter).
 // (Each run stops before the rod nears its equilibrium temperature, where the flow of heat
 // through a surface particle would change sign.)
-void energy_balance(const std::string& T_inf, const std::string& end, const char* label, bool heating) {
+void energy_balance(const std::string& T_inf, const std::string& steps, const char* label, bool heating) {
   const Scene sc = load_scene(test::config("cooling_rod.yaml"),
                               {"effects.surface_heat.flux=0.01", "effects.surface_heat.T_inf=" + T_inf,
-                               "effects.surface_heat.emissivity=0.1", "time.end_time=" + end});
+                               "effects.surface_heat.emissivity=0.1", "time.steps=" + steps});
   auto balance = [](const Diagnostics& d) {
     return test::column(d, "thermal_energy") + test::column(d, "heat_out") - test::column(d, "heat_in");
   };
@@ -127,8 +127,8 @@ void energy_balance(const std::string& T_inf, const std::string& end, const char
   EXPECT_LT(worst, 1e-12);
 }
 
-TEST(SurfaceHeatValidation, EnergyBalanceClosesWhileCooling) { energy_balance("0.2", "100", "cooling", false); }
-TEST(SurfaceHeatValidation, EnergyBalanceClosesWhileHeating) { energy_balance("2", "2", "heating", true); }
+TEST(SurfaceHeatValidation, EnergyBalanceClosesWhileCooling) { energy_balance("0.2", "5000", "cooling", false); }
+TEST(SurfaceHeatValidation, EnergyBalanceClosesWhileHeating) { energy_balance("2", "100", "heating", true); }
 
 }  // namespace
 }  // namespace rheo
