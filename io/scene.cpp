@@ -763,6 +763,19 @@ class SceneReader {
         m.thermal.melt_temperature = r.number("melt_temperature", 0.0);
         m.thermal.latent_heat = r.number("latent_heat", 0.0);
         r.require(m.thermal.latent_heat >= 0.0, "latent_heat", "expected >= 0, got " + num(m.thermal.latent_heat));
+        if (r.has("expansion")) {
+          r.touch("expansion");
+          YAML::Node xo(YAML::NodeType::Map);
+          MapReader x(errors, r.raw("expansion"), r.path("expansion"), xo, dim);
+          m.expansion.given = true;
+          m.expansion.beta = x.number("beta", 0.0);
+          m.expansion.beta2 = x.number("beta2", 0.0);
+          m.expansion.T_ref = x.number("T_ref").value_or(0.0);
+          x.require(m.expansion.beta != 0.0 || m.expansion.beta2 != 0.0, "beta",
+                    "beta and beta2 are both 0: give the expansion coefficient");
+          x.finish();
+          mo["expansion"] = xo;
+        }
         if (r.has("bond")) {
           r.touch("bond");
           YAML::Node bo(YAML::NodeType::Map);

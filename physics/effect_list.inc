@@ -24,6 +24,7 @@ RHEO_EFFECT(fluid_forces)
 RHEO_EFFECT(gravity)
 RHEO_EFFECT(body_force)
 #if RHEO_WITH_THERMAL_SOLIDS
+RHEO_EFFECT(buoyancy)
 RHEO_EFFECT(heat_conduction)
 RHEO_EFFECT(heating)
 RHEO_EFFECT(surface_heat)

@@ -112,8 +112,13 @@ class Walls final : public Effect {
  public:
   // body_acceleration: what the body forces give each material (the fluid's hydrostatic
   // gradient in the wall pressure).
-  Walls(std::vector<Material> materials, std::vector<Vec> body_acceleration, bool no_tension)
-      : materials_(std::move(materials)), body_acceleration_(std::move(body_acceleration)), no_tension_(no_tension) {}
+  // buoyancy: with effect `buoyancy`, each material's expansion law (given = false where it does
+  // not act) and the gravity it weighs: a fluid neighbour's acceleration is then its material's
+  // plus (rho(T)/rho0 - 1) g, so the wall's hydrostatic correction follows the warm and cold fluid.
+  Walls(std::vector<Material> materials, std::vector<Vec> body_acceleration, bool no_tension,
+        std::vector<ExpansionLaw> buoyancy = {}, Vec gravity = Vec::Zero())
+      : materials_(std::move(materials)), body_acceleration_(std::move(body_acceleration)), no_tension_(no_tension),
+        buoyancy_(std::move(buoyancy)), gravity_(std::move(gravity)) {}
   std::string name() const override { return "walls"; }
   unsigned stages() const override { return kPreForce; }
   void allocate(Particles& p) const override {
@@ -129,6 +134,8 @@ class Walls final : public Effect {
   std::vector<Material> materials_;
   std::vector<Vec> body_acceleration_;  // per material
   bool no_tension_;                     // wall pressure clamped at >= 0
+  std::vector<ExpansionLaw> buoyancy_;  // per material; empty without effect buoyancy
+  Vec gravity_;
 };
 
 // ---- momentum and continuity -------------------------------------------------------------

@@ -67,6 +67,18 @@ struct ThermalLaw {
   }
 };
 
+// Thermal expansion, for effect `buoyancy` (Boussinesq): the rest density at temperature T
+// relative to `density`, rho(T) / rho0 = 1 - beta (T - T_ref) - beta2 (T - T_ref)^2. beta2 alone
+// gives a density maximum at T_ref (water: T_ref = 3.98 C, beta2 = 8.0e-6 / K^2).
+struct ExpansionLaw {
+  bool given = false;
+  double beta = 0.0, beta2 = 0.0, T_ref = 0.0;
+  double density_ratio(double T) const {
+    const double d = T - T_ref;
+    return 1.0 - beta * d - beta2 * d * d;
+  }
+};
+
 struct BondParameters {
   double stiffness = 0.0, critical_strain = 1.0, damping = 0.0, radius = 0.0;
   bool smooth = true, normalised = false;
@@ -75,6 +87,7 @@ struct BondParameters {
 struct Material {
   std::string name;
   BondParameters bond;
+  ExpansionLaw expansion;
   double rho0 = 1.0;
   double c = 1.0;
   EquationOfState eos;

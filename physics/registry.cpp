@@ -34,7 +34,7 @@ const std::vector<std::string>& effects_not_built() {
 #if RHEO_WITH_THERMAL_SOLIDS
       {};
 #else
-      {"heat_conduction", "heating", "surface_heat", "phase_change", "bonds", "rheo_solid"};
+      {"buoyancy", "heat_conduction", "heating", "surface_heat", "phase_change", "bonds", "rheo_solid"};
 #endif
   return names;
 }

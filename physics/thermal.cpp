@@ -227,6 +227,17 @@ void SurfaceHeat::load_state(const Diagnostics& d) {
   }
 }
 
+void Buoyancy::force(State& st) {
+  Particles& p = st.p;
+  for_each_owned(p, [&](std::size_t i) {
+    if (p.motion[i] != Motion::free || p.phase[i] != Phase::fluid) return;
+    const ExpansionLaw& law = laws_[static_cast<std::size_t>(p.material[i])];
+    if (!law.given) return;
+    if (!materials_.empty() && std::find(materials_.begin(), materials_.end(), p.material[i]) == materials_.end()) return;
+    p.a[i] += (law.density_ratio(p.T[i]) - 1.0) * g_;
+  });
+}
+
 // ---- declarations ------------------------------------------------------------------------
 EffectSpec temperature_spec() {
   EffectSpec s;
@@ -361,6 +372,37 @@ EffectSpec surface_heat_spec() {
     set.c_surface = o->number("c_surface");
     set.materials = o->at("materials").materials;
     return std::make_unique<SurfaceHeat>(sc.laws(&Material::thermal), set);
+  };
+  return s;
+}
+
+EffectSpec buoyancy_spec() {
+  EffectSpec s;
+  s.name = "buoyancy";
+  s.summary = "Buoyancy of warm and cold fluid (Boussinesq): `(rho(T) / rho0 - 1) g` on free fluid particles of "
+              "materials with `expansion`; see [thermal effects](#thermal-effects).";
+  s.options = {materials_option("materials", "Materials it acts on (of those, only materials with `expansion`).")};
+  s.stages = kForce;
+  s.allocates = {Field::thermal};
+  // The wall pass weighs each fluid neighbour with its buoyancy: it reads their temperature.
+  s.reads_from_neighbours = {Field::thermal};
+  s.rules = {{"`buoyancy` without `gravity`", "`effects.buoyancy`",
+              "needs effect 'gravity': buoyancy is the weight of the density change"},
+             {"`buoyancy`, and none of its materials has `expansion`", "`effects.buoyancy`",
+              "none of its materials has an expansion law: give materials.NAME.expansion"}};
+  s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
+    if (!sc.has("gravity")) r.add("effects.buoyancy", "needs effect 'gravity': buoyancy is the weight of the density change");
+    const std::vector<int>& chosen = o.at("materials").materials;
+    bool any = false;
+    for (std::size_t k = 0; k < sc.materials.size(); ++k)
+      any = any || (sc.materials[k].expansion.given &&
+                    (chosen.empty() || std::find(chosen.begin(), chosen.end(), static_cast<int>(k)) != chosen.end()));
+    if (!any) r.add("effects.buoyancy", "none of its materials has an expansion law: give materials.NAME.expansion");
+  };
+  s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
+    const OptionValues* g = sc.options("gravity");
+    return std::make_unique<Buoyancy>(sc.laws(&Material::expansion), g ? g->at("acceleration").vec : Vec(Vec::Zero()),
+                                      o->at("materials").materials);
   };
   return s;
 }

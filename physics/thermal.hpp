@@ -154,4 +154,24 @@ class SurfaceHeat final : public ThermalEffect {
   bool started_ = false;
 };
 
+// Buoyancy (Boussinesq): the fluid keeps its rest density in the equation of state (no thermal
+// expansion of volume, so no acoustic noise from heating) and feels the weight of its density
+// change instead: a_i += (rho(T_i) / rho0 - 1) g for free fluid particles of materials with an
+// expansion law, g the scene's gravity. Warm fluid (rho(T) < rho0) rises.
+class Buoyancy final : public Effect {
+ public:
+  Buoyancy(std::vector<ExpansionLaw> laws, Vec g, std::vector<int> materials)
+      : laws_(std::move(laws)), g_(std::move(g)), materials_(std::move(materials)) {}
+  std::string name() const override { return "buoyancy"; }
+  unsigned stages() const override { return kForce; }
+  bool needs_neighbors() const override { return false; }
+  void allocate(Particles& p) const override { p.allocate(Field::thermal); }
+  void force(State& st) override;
+
+ private:
+  std::vector<ExpansionLaw> laws_;  // per material
+  Vec g_;
+  std::vector<int> materials_;  // empty: every material with an expansion law
+};
+
 }  // namespace rheo

@@ -66,7 +66,9 @@ void Walls::pre_force(State& st) {
       if (!same_eos[static_cast<std::size_t>(p.material[j]) * nm + static_cast<std::size_t>(p.material[i])]) other_law = true;
       const Vec xsf = p.x[i] - p.x[j];
       const double w = kv.value(q, xsf.squaredNorm());
-      const Vec a_f = body_acceleration_[static_cast<std::size_t>(p.material[j])];
+      Vec a_f = body_acceleration_[static_cast<std::size_t>(p.material[j])];
+      if (!buoyancy_.empty() && buoyancy_[static_cast<std::size_t>(p.material[j])].given)
+        a_f += (buoyancy_[static_cast<std::size_t>(p.material[j])].density_ratio(p.T[j]) - 1.0) * gravity_;
       num += w * (p.P[j] + p.rho[j] * (a_f - a_s).dot(xsf));
       den += w;
     }
@@ -130,7 +132,17 @@ EffectSpec walls_spec() {
   s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
     std::vector<Vec> g;
     for (std::size_t m = 0; m < sc.materials.size(); ++m) g.push_back(body_acceleration(sc, static_cast<int>(m)));
-    return std::make_unique<Walls>(sc.materials, g, o->flag("no_tension"));
+    std::vector<ExpansionLaw> buoyancy;
+    if (const OptionValues* b = sc.options("buoyancy")) {
+      const std::vector<int>& chosen = b->at("materials").materials;
+      for (std::size_t m = 0; m < sc.materials.size(); ++m) {
+        const bool picked = chosen.empty() || std::find(chosen.begin(), chosen.end(), static_cast<int>(m)) != chosen.end();
+        buoyancy.push_back(picked ? sc.materials[m].expansion : ExpansionLaw{});
+      }
+    }
+    const OptionValues* gravity = sc.options("gravity");
+    return std::make_unique<Walls>(sc.materials, g, o->flag("no_tension"), buoyancy,
+                                   gravity ? gravity->at("acceleration").vec : Vec(Vec::Zero()));
   };
   return s;
 }

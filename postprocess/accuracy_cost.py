@@ -377,10 +377,11 @@ def study(args):
 
 
 def effect_costs(args):
-    """Stage timers of the melt scene, of the fluid-only dam break and of a radiating melt."""
+    """Stage timers of the melt scene, the fluid-only dam break, a radiating melt and the cavity."""
     out = {}
     for name, sets in (("melt.yaml", ["time.steps=3000"]), ("dam_break.yaml", ["time.steps=1500"]),
-                       ("stability/radiating_splash.yaml", ["time.steps=1500"])):
+                       ("stability/radiating_splash.yaml", ["time.steps=1500"]),
+                       ("cavity_convection.yaml", ["time.end_time=0.03"])):
         d = os.path.join(args.out, "costs", name.split(".")[0])
         cmd = [args.rheo, "run", os.path.join(ROOT, "configs", name), "-o", d, "--force", "-q", "--no-progress",
                "--threads", str(args.threads)]
@@ -548,7 +549,8 @@ def report(args, csv_path, costs, builds=None):
         md.append("Stage timers (`log.txt`) of `configs/melt.yaml` (3000 steps: fluid, heat, phase change, bonds, "
                   "contact, surface detection, shifting), of `configs/dam_break.yaml` (1500 steps, fluid only) and of "
                   "`configs/stability/radiating_splash.yaml` (1500 steps: fluid, conduction, heat through the free "
-                  "surface), in microseconds per particle-step. A stage that "
+                  "surface) and of `configs/cavity_convection.yaml` (to t = 0.03, about 1300 steps: fluid, "
+                  "conduction, buoyancy), in microseconds per particle-step. A stage that "
                   "is not in a scene does not appear in its table: it is not run, and its fields are not allocated "
                   "(`Engine.SceneWithoutEffectsDriftsAndAllocatesNothingElse`, and the no-thermal-fields test).\n")
         names = []

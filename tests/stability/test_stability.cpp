@@ -712,5 +712,37 @@ TEST(Stability, RadiatingSplashingMelt) {
   EXPECT_LT(melt_heat, 0.9 * melt_heat0);
 }
 
+// ---- Rayleigh-Benard convection, strong buoyancy ---------------------------------------------
+TEST(Stability, RayleighBenardStrongBuoyancy) {
+  const Scene sc = stability_scene("rayleigh_benard");
+  const double g = 0.71e6 / 27000.0, L = 30.0, u_scale = std::sqrt(g * L);  // beta Delta T = 1
+  Guard guard(sc, vec2(0, -g), 0.95, 1.05, -1.0);
+  double t_min = 1.0, t_max = 0.0, fastest = 0.0, mean_lo = 1.0, mean_hi = 0.0;
+  auto sim = test::run(sc, [&](Simulation& s) {
+    guard(s);
+    const Particles& p = s.state().p;
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      t_min = std::min(t_min, p.T[i]);
+      t_max = std::max(t_max, p.T[i]);
+      if (p.motion[i] != Motion::free) continue;
+      fastest = std::max(fastest, p.v[i].norm());
+      sum += p.T[i];
+      ++n;
+    }
+    mean_lo = std::min(mean_lo, sum / n);
+    mean_hi = std::max(mean_hi, sum / n);
+  });
+  guard.finish("rayleigh-benard");
+  std::printf("rayleigh-benard: T in [%.6f, %.6f]; fluid mean T in [%.4f, %.4f]; fastest %.3f = %.3f sqrt(g beta dT L); "
+              "t = %.3g\n", t_min, t_max, mean_lo, mean_hi, fastest, fastest / u_scale, sim->state().time);
+  EXPECT_GE(t_min, -1e-9);
+  EXPECT_LE(t_max, 1.0 + 1e-9);
+  EXPECT_GT(fastest, 0.1 * u_scale);
+  EXPECT_GT(mean_lo, 0.25);
+  EXPECT_LT(mean_hi, 0.75);
+}
+
 }  // namespace
 }  // namespace rheo

@@ -213,6 +213,78 @@ TEST(Thermal, SurfaceHeatRules) {
   refused({"effects.surface_heat.flux=abc"}, "effects.surface_heat.flux");
 }
 
+// Buoyancy: a free fluid particle at temperature T gets (rho(T) / rho0 - 1) g on top of gravity,
+// rho(T) / rho0 = 1 - beta (T - T_ref) - beta2 (T - T_ref)^2; walls and solids get nothing.
+// Water's density maximum (beta2 alone, T_ref = 3.98): fluid at 0 C and 8 C is lighter than at 4 C.
+TEST(Thermal, BuoyancyFollowsTheExpansionLaw) {
+  const char* scene = R"(dimension: 2
+domain: {lo: [0, 0], hi: [12, 12], boundary: [periodic, periodic]}
+kernel: {type: quintic, support_radius: 3.0}
+materials:
+  water: {density: 1000, sound_speed: 10, specific_heat: 4200, conductivity: 0.6,
+          expansion: {beta: 2.0e-4, beta2: 8.0e-6, T_ref: 3.98}}
+  rock: {density: 2000, sound_speed: 10}
+bodies:
+  - {material: water, shape: {type: box, lo: [0, 0], hi: [12, 6]}, lattice: {type: square, spacing: 1.0},
+     temperature: {expression: 'x'}}
+  - {material: rock, phase: solid, shape: {type: box, lo: [0, 6], hi: [12, 12]}, lattice: {type: square, spacing: 1.0}}
+effects:
+  gravity: {acceleration: [0, -9.81]}
+  buoyancy: {}
+  heat_conduction: {}
+time: {dt: 0.001, steps: 1}
+)";
+  auto sim = make_simulation(load_scene_text(scene, "buoyancy.yaml"));
+  sim->setup();
+  const Particles& p = sim->state().p;
+  int checked = 0;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const double d = p.T[i] - 3.98;
+    const double want = p.material[i] == 0 ? -9.81 * (1.0 - 2.0e-4 * d - 8.0e-6 * d * d) : -9.81;
+    EXPECT_NEAR(p.a[i][1], want, 1e-12) << "particle " << i << " at T = " << p.T[i];
+    EXPECT_EQ(p.a[i][0], 0.0);
+    checked += p.material[i] == 0;
+  }
+  EXPECT_EQ(checked, 72);
+  // beta2 alone: the heaviest fluid is at the density maximum.
+  ExpansionLaw water{true, 0.0, 8.0e-6, 3.98};
+  EXPECT_GT(water.density_ratio(3.98), water.density_ratio(0.0));
+  EXPECT_GT(water.density_ratio(3.98), water.density_ratio(8.0));
+  EXPECT_NEAR(water.density_ratio(0.0), water.density_ratio(7.96), 1e-15);
+}
+
+TEST(Thermal, BuoyancyRules) {
+  auto refused = [](const std::string& text, const std::string& want) {
+    try {
+      load_scene_text(text, "b.yaml");
+      ADD_FAILURE() << "accepted: " << want;
+    } catch (const SceneError& e) {
+      bool found = false;
+      for (const auto& m : e.messages) found = found || m.find(want) != std::string::npos;
+      EXPECT_TRUE(found) << e.messages[0];
+    }
+  };
+  const std::string ok = R"(dimension: 2
+domain: {lo: [0, 0], hi: [12, 12], boundary: [periodic, periodic]}
+kernel: {type: quintic, support_radius: 3.0}
+materials:
+  water: {density: 1, sound_speed: 10, expansion: {beta: 0.1, T_ref: 0}}
+bodies:
+  - {material: water, shape: {type: box, lo: [0, 0], hi: [12, 12]}, lattice: {type: square, spacing: 1.0}}
+effects:
+  gravity: {acceleration: [0, -1]}
+  buoyancy: {}
+time: {dt: 0.001, steps: 1}
+)";
+  EXPECT_NO_THROW(load_scene_text(ok, "b.yaml"));
+  refused(test::replaced(ok, "  gravity: {acceleration: [0, -1]}\n", ""), "effects.buoyancy: needs effect 'gravity'");
+  refused(test::replaced(ok, ", expansion: {beta: 0.1, T_ref: 0}", ""), "effects.buoyancy: none of its materials");
+  refused(test::replaced(ok, "beta: 0.1", "beta: 0"), "materials.water.expansion.beta: beta and beta2 are both 0");
+  refused(test::replaced(ok, "beta: 0.1, T_ref: 0", "beta: 0.1"), "materials.water.expansion.T_ref");
+  refused(test::replaced(ok, "beta: 0.1", "beta: hot"), "materials.water.expansion.beta");
+  refused(test::replaced(ok, "beta: 0.1", "betta: 0.1"), "materials.water.expansion.betta");
+}
+
 TEST(Thermal, PhaseChangeWithoutLatentHeatOrBandIsRefused) {
   const std::string text = std::string(kBox);
   const auto pos = text.find(", latent_heat: 0.5");
