@@ -7,8 +7,12 @@
 # Nusselt number averaged over the cavity (= the hot wall's at steady state):
 #   Nu = 1 + sum_fluid V u_x T / (alpha Delta T L)   (the convective flux added to conduction).
 # Benchmark at Ra = 1e3: Nu = 1.118, u_max = 3.649 (vertical centreline), v_max = 3.697 (horizontal).
-# Measured here (40 across, t = 1.5, steady from t = 0.5): Nu = 1.075, u_max 2.9, v_max 2.9; at 20
-# and 30 across Nu = 1.056 and 1.063: converging, slowly, from below (docs/session-notes.md).
+# Not yet within the benchmark's tolerance. Measured here (steady, averaged over t = 0.5-1.0): 20,
+# 30, 40 across Nu = 1.065, 1.071, 1.074 (first-order convergence towards about 1.083, 3 % low),
+# u_max 2.78, 2.91, 2.96 and v_max 2.80, 2.90, 3.00 (about 19 % low); the no-slip plane lies half a
+# spacing inside the wall rows. The same coupling reproduces the exact profile of a vertical slot
+# within 2 % (tests/validation/test_buoyancy.cpp): what is missing here is under investigation
+# (docs/session-notes.md).
 title: Natural convection in a square cavity, Ra = 1e3, Pr = 0.71 (reduced units)
 dimension: 2
 domain:
