@@ -7,10 +7,11 @@
 # Nusselt number averaged over the cavity (= the hot wall's at steady state):
 #   Nu = 1 + sum_fluid V u_x T / (alpha Delta T L)   (the convective flux added to conduction).
 # Benchmark at Ra = 1e3: Nu = 1.118, u_max = 3.649 (vertical centreline), v_max = 3.697 (horizontal).
-# Not yet within the benchmark's tolerance. Measured here (steady, averaged over t = 0.5-1.0): 20,
-# 30, 40 across Nu = 1.065, 1.071, 1.074 (first-order convergence towards about 1.083, 3 % low),
-# u_max 2.78, 2.91, 2.96 and v_max 2.80, 2.90, 3.00 (about 19 % low); the no-slip plane lies half a
-# spacing inside the wall rows. The same coupling reproduces the exact profile of a vertical slot
+# Not yet within the benchmark's tolerance. Measured here (steady, averaged over t = 0.5-1.0, the
+# fluid's weight taken off by a body force): 20, 30, 40, 60 across Nu = 1.065, 1.071, 1.074, 1.081
+# (converging from below, towards about 1.09 in 1/N: 2.6 % low), u_max 2.78, 2.91, 2.96, 3.08 and
+# v_max 2.80, 2.90, 3.00, 3.10 (16 % low at 60); the no-slip plane lies half a spacing inside the
+# wall rows. The same coupling reproduces the exact profile of a vertical slot
 # within 2 % (tests/validation/test_buoyancy.cpp): what is missing here is under investigation
 # (docs/session-notes.md).
 title: Natural convection in a square cavity, Ra = 1e3, Pr = 0.71 (reduced units)
