@@ -14,6 +14,25 @@ void TemperatureFromEnergy::pre_force(State& st) {
   for_each_owned(p, [&](std::size_t i) { p.T[i] = law(p, i).temperature(p.e[i]); });
 }
 
+void HeatConduction::pre_force(State& st) {
+  Particles& p = st.p;
+  const auto kv = KernelGradient::plain_kernel(st.kernel, st.neighbors);
+  // Reads the temperatures of particles that are not held and writes those of held ones only.
+  for_each_owned(p, [&](std::size_t i) {
+    if (!p.hold_T[i]) return;
+    double num = 0.0, den = 0.0;
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+      const std::uint32_t j = st.neighbors.j(i, q);
+      if (p.hold_T[j]) continue;
+      const double w = kv.value(q, (p.x[i] - p.x[j]).squaredNorm());
+      num += w * p.T[j];
+      den += w;
+    }
+    const double held = law(p, i).temperature(p.e[i]);
+    p.T[i] = den > 0.0 ? 2.0 * held - num / den : held;
+  });
+}
+
 void HeatConduction::force(State& st) {
   Particles& p = st.p;
   const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
@@ -262,7 +281,11 @@ EffectSpec heat_conduction_spec() {
   s.options = {choice_option("mean", {"arithmetic", "harmonic"},
                              "Pair conductivity `k_ij = kappa_i + kappa_j` (`arithmetic`), or `4 kappa_i kappa_j / "
                              "(kappa_i + kappa_j)` (`harmonic`, for flux continuity at material jumps)."),
-               number_option("c_heat", "", "0.1", "Time-step bound `c_heat hh^2 rho c_v / kappa`.").above(0).at_most(1)};
+               number_option("c_heat", "", "0.1", "Time-step bound `c_heat hh^2 rho c_v / kappa`.").above(0).at_most(1),
+               choice_option("held", {"centre", "mirrored"},
+                             "Where a held particle's temperature applies: at its centre, or (`mirrored`) on the "
+                             "plane between it and its free neighbours, the face of a wall of held rows: it takes "
+                             "`2 T_held` minus their kernel-weighted mean temperature.")};
   s.stages = kForce;
   s.allocates = {Field::thermal};
   s.reads_from_neighbours = {Field::thermal, Field::density};
@@ -280,7 +303,8 @@ EffectSpec heat_conduction_spec() {
             "no material has conductivity > 0, so nothing would conduct: give a material's conductivity");
   };
   s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
-    return std::make_unique<HeatConduction>(sc.laws(&Material::thermal), o->word("mean") == "harmonic", o->number("c_heat"));
+    return std::make_unique<HeatConduction>(sc.laws(&Material::thermal), o->word("mean") == "harmonic", o->number("c_heat"),
+                                            o->word("held") == "mirrored");
   };
   return s;
 }

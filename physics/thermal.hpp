@@ -53,11 +53,16 @@ class TemperatureFromEnergy final : public ThermalEffect {
 // The conduction sum and its time-step bound.
 class HeatConduction final : public ThermalEffect {
  public:
-  HeatConduction(std::vector<ThermalLaw> laws, bool harmonic, double c_heat)
-      : ThermalEffect(std::move(laws)), harmonic_(harmonic), c_heat_(c_heat) {}
+  // mirrored: a held particle with free neighbours takes T = 2 T_held - (their kernel-weighted
+  // mean T), so that T_held sits on the plane between them and it (the face of a wall of held
+  // rows), as the walls' mirrored velocity puts the no-slip plane there; otherwise a held
+  // particle imposes T_held at its own centre.
+  HeatConduction(std::vector<ThermalLaw> laws, bool harmonic, double c_heat, bool mirrored = false)
+      : ThermalEffect(std::move(laws)), harmonic_(harmonic), c_heat_(c_heat), mirrored_(mirrored) {}
   std::string name() const override { return "heat_conduction"; }
-  unsigned stages() const override { return kForce; }
+  unsigned stages() const override { return mirrored_ ? kPreForce | kForce : kForce; }
   void allocate(Particles& p) const override { p.allocate(Field::thermal); }
+  void pre_force(State& st) override;
   void force(State& st) override;
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
   void diagnostics(const State& st, std::vector<double>& d) const override;
@@ -65,6 +70,7 @@ class HeatConduction final : public ThermalEffect {
  private:
   bool harmonic_;
   double c_heat_;
+  bool mirrored_;
 };
 
 // Freezing when e < c_v T_m, melting when e > c_v T_m + band, band = L (or c_v x a small

@@ -1,5 +1,6 @@
-// Buoyancy against an exact solution: natural convection in a vertical slot between a hot and a
-// cold wall (periodic along the slot). The temperature is conductive, T = 1 - x, and the flow
+// Buoyancy against an exact solution and a benchmark: natural convection in a vertical slot
+// between a hot and a cold wall (periodic along the slot), and in a square cavity (de Vahl Davis
+// 1983, configs/cavity_convection.yaml). The temperature is conductive, T = 1 - x, and the flow
 // parallel to the walls, nu v'' = -g beta (T - T_ref), so with T_ref = 1/2 and no-slip walls a
 // distance w apart (centred at x = 1/2, s = (x - 1/2) / w):
 //   v(x) = g beta w^3 / (6 nu) (s^3 - s / 4),   largest 0.00802 g beta w^3 / nu.
@@ -11,6 +12,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "tests/test_util.hpp"
 
@@ -67,6 +70,66 @@ TEST(BuoyancyValidation, VerticalSlotFollowsTheCubicProfile) {
   EXPECT_LT(l2, 0.03);
   EXPECT_NEAR(v_max / exact_max, 1.0, 0.03);
   EXPECT_LT(t_err, 0.01);
+}
+
+// configs/cavity_convection.yaml at n particles across (the walls three rows thick at spacing
+// 1/n), Ra = 1e3: the time averages over t = 0.5 .. 1 (steady from about 0.4) of
+//   Nu = 1 + sum_fluid V u_x T (alpha = Delta T = L = 1),
+// the largest u_x on the vertical centreline and the largest u_y on the horizontal one.
+struct CavityResult {
+  double nu = 0.0, u_max = 0.0, v_max = 0.0;
+};
+
+CavityResult cavity(int n) {
+  const double dx = 1.0 / n, w = 3.0 * dx;
+  auto num = [](double v) { return std::to_string(v); };
+  auto box = [&](double x0, double y0, double x1, double y1) {
+    return "{type: box, lo: [" + num(x0) + ", " + num(y0) + "], hi: [" + num(x1) + ", " + num(y1) + "]}";
+  };
+  std::vector<std::string> sets = {"domain.lo=[" + num(-w - 0.5 * dx) + ", " + num(-w - 0.5 * dx) + "]",
+                                   "domain.hi=[" + num(1 + w + 0.5 * dx) + ", " + num(1 + w + 0.5 * dx) + "]",
+                                   "kernel.support_radius=" + num(3 * dx),
+                                   "bodies.1.shape=" + box(-w, -w, 0, 1 + w), "bodies.2.shape=" + box(1, -w, 1 + w, 1 + w),
+                                   "bodies.3.shape=" + box(0, -w, 1, 0), "bodies.4.shape=" + box(0, 1, 1, 1 + w)};
+  for (int b = 0; b < 5; ++b) sets.push_back("bodies." + std::to_string(b) + ".lattice.spacing=" + num(dx));
+  const Scene sc = load_scene(test::config("cavity_convection.yaml"), sets);
+  CavityResult sum;
+  int samples = 0;
+  double next = 0.5;
+  test::run(sc, [&](Simulation& s) {
+    if (s.state().time < next) return;
+    next += 0.025;
+    const Particles& p = s.state().p;
+    double nu = 1.0, u_max = 0.0, v_max = 0.0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      if (p.motion[i] != Motion::free) continue;
+      nu += s.state().volume(i) * p.v[i][0] * p.T[i];
+      if (std::abs(p.x[i][0] - 0.5) < 0.51 * dx) u_max = std::max(u_max, p.v[i][0]);
+      if (std::abs(p.x[i][1] - 0.5) < 0.51 * dx) v_max = std::max(v_max, p.v[i][1]);
+    }
+    sum.nu += nu;
+    sum.u_max += u_max;
+    sum.v_max += v_max;
+    ++samples;
+  });
+  EXPECT_GE(samples, 15);
+  return {sum.nu / samples, sum.u_max / samples, sum.v_max / samples};
+}
+
+TEST(BuoyancyValidation, CavityAtRa1e3MatchesDeVahlDavis) {
+  const double nu_ref = 1.118, u_ref = 3.649, v_ref = 3.697;  // ../shared/data/natural_convection_cavity.csv
+  const CavityResult coarse = cavity(20), fine = cavity(40);
+  for (const auto& [n, r] : {std::pair<int, CavityResult>{20, coarse}, {40, fine}})
+    std::printf("cavity Ra = 1e3, %d across: Nu %.4f (%+.2f %%), u_max %.3f (%+.2f %%), v_max %.3f (%+.2f %%)\n", n,
+                r.nu, 100 * (r.nu / nu_ref - 1), r.u_max, 100 * (r.u_max / u_ref - 1), r.v_max,
+                100 * (r.v_max / v_ref - 1));
+  EXPECT_NEAR(fine.nu / nu_ref, 1.0, 0.02);
+  EXPECT_NEAR(fine.u_max / u_ref, 1.0, 0.03);
+  EXPECT_NEAR(fine.v_max / v_ref, 1.0, 0.03);
+  // The finer run is the closer one.
+  EXPECT_LT(std::abs(fine.nu - nu_ref), std::abs(coarse.nu - nu_ref));
+  EXPECT_LT(std::abs(fine.u_max - u_ref), std::abs(coarse.u_max - u_ref));
+  EXPECT_LT(std::abs(fine.v_max - v_ref), std::abs(coarse.v_max - v_ref));
 }
 
 }  // namespace
