@@ -13,7 +13,8 @@
 # hot wall's at steady state): Nu = 1 + sum_fluid V u_x T / (alpha Delta T L).
 # Benchmark at Ra = 1e3: Nu = 1.118, u_max = 3.649 (vertical centreline), v_max = 3.697
 # (horizontal). Measured (steady, averaged over t = 0.5-1.0): 20 across Nu 1.125, u_max 3.575,
-# v_max 3.631; 40 across 1.1215, 3.632, 3.689 (tests/validation/test_buoyancy.cpp).
+# v_max 3.631; 40 across 1.1215, 3.632, 3.689 (tests/validation/test_buoyancy.cpp). Ra = 1e4
+# (2.243, 16.178, 19.617), 40 across to t = 0.5: 2.229, 15.79, 19.20.
 title: Natural convection in a square cavity, Ra = 1e3, Pr = 0.71 (reduced units)
 dimension: 2
 domain:

@@ -73,15 +73,18 @@ TEST(BuoyancyValidation, VerticalSlotFollowsTheCubicProfile) {
 }
 
 // configs/cavity_convection.yaml at n particles across (the walls three rows thick at spacing
-// 1/n), Ra = 1e3: the time averages over t = 0.5 .. 1 (steady from about 0.4) of
+// 1/n), at Ra: the time averages over the second half of the run (steady from about 0.4 of it) of
 //   Nu = 1 + sum_fluid V u_x T (alpha = Delta T = L = 1),
 // the largest u_x on the vertical centreline and the largest u_y on the horizontal one.
 struct CavityResult {
   double nu = 0.0, u_max = 0.0, v_max = 0.0;
 };
 
-CavityResult cavity(int n) {
+CavityResult cavity(int n, double ra = 1e3) {
   const double dx = 1.0 / n, w = 3.0 * dx;
+  // Ra = g / 0.71; sound speed 10 sqrt(g L); to t = 1 (Ra = 1e3) or 0.5 (faster flow), averaged
+  // over the second half.
+  const double g = 0.71 * ra, c = 10.0 * std::sqrt(g), t_end = ra > 1e3 ? 0.5 : 1.0;
   auto num = [](double v) { return std::to_string(v); };
   auto box = [&](double x0, double y0, double x1, double y1) {
     return "{type: box, lo: [" + num(x0) + ", " + num(y0) + "], hi: [" + num(x1) + ", " + num(y1) + "]}";
@@ -92,13 +95,17 @@ CavityResult cavity(int n) {
                                    "bodies.1.shape=" + box(-w, -w, 0, 1 + w), "bodies.2.shape=" + box(1, -w, 1 + w, 1 + w),
                                    "bodies.3.shape=" + box(0, -w, 1, 0), "bodies.4.shape=" + box(0, 1, 1, 1 + w)};
   for (int b = 0; b < 5; ++b) sets.push_back("bodies." + std::to_string(b) + ".lattice.spacing=" + num(dx));
+  for (const char* m : {"air", "wall", "insulator"}) sets.push_back(std::string("materials.") + m + ".sound_speed=" + num(c));
+  sets.push_back("effects.gravity.acceleration=[0, " + num(-g) + "]");
+  sets.push_back("effects.body_force.acceleration=[0, " + num(g) + "]");
+  sets.push_back("time.end_time=" + num(t_end));
   const Scene sc = load_scene(test::config("cavity_convection.yaml"), sets);
   CavityResult sum;
   int samples = 0;
-  double next = 0.5;
+  double next = 0.5 * t_end;
   test::run(sc, [&](Simulation& s) {
     if (s.state().time < next) return;
-    next += 0.025;
+    next += 0.025 * t_end;
     const Particles& p = s.state().p;
     double nu = 1.0, u_max = 0.0, v_max = 0.0;
     for (std::size_t i = 0; i < p.n_local; ++i) {
@@ -130,6 +137,17 @@ TEST(BuoyancyValidation, CavityAtRa1e3MatchesDeVahlDavis) {
   EXPECT_LT(std::abs(fine.nu - nu_ref), std::abs(coarse.nu - nu_ref));
   EXPECT_LT(std::abs(fine.u_max - u_ref), std::abs(coarse.u_max - u_ref));
   EXPECT_LT(std::abs(fine.v_max - v_ref), std::abs(coarse.v_max - v_ref));
+}
+
+
+TEST(BuoyancyValidation, CavityAtRa1e4MatchesDeVahlDavis) {
+  const double nu_ref = 2.243, u_ref = 16.178, v_ref = 19.617;
+  const CavityResult r = cavity(40, 1e4);
+  std::printf("cavity Ra = 1e4, 40 across: Nu %.4f (%+.2f %%), u_max %.3f (%+.2f %%), v_max %.3f (%+.2f %%)\n", r.nu,
+              100 * (r.nu / nu_ref - 1), r.u_max, 100 * (r.u_max / u_ref - 1), r.v_max, 100 * (r.v_max / v_ref - 1));
+  EXPECT_NEAR(r.nu / nu_ref, 1.0, 0.02);
+  EXPECT_NEAR(r.u_max / u_ref, 1.0, 0.03);
+  EXPECT_NEAR(r.v_max / v_ref, 1.0, 0.03);
 }
 
 }  // namespace
