@@ -547,9 +547,9 @@ def report(args, csv_path, costs, builds=None):
     if costs:
         md.append("## What each effect costs\n")
         md.append("Stage timers (`log.txt`) of `configs/melt.yaml` (3000 steps: fluid, heat, phase change, bonds, "
-                  "contact, surface detection, shifting), of `configs/dam_break.yaml` (1500 steps, fluid only) and of "
+                  "contact, surface detection, shifting), of `configs/dam_break.yaml` (1500 steps, fluid only), of "
                   "`configs/stability/radiating_splash.yaml` (1500 steps: fluid, conduction, heat through the free "
-                  "surface) and of `configs/cavity_convection.yaml` (to t = 0.03, about 1300 steps: fluid, "
+                  "surface) and of `configs/cavity_convection.yaml` (to t = 0.03: fluid with RK1 and shifting, "
                   "conduction, buoyancy), in microseconds per particle-step. A stage that "
                   "is not in a scene does not appear in its table: it is not run, and its fields are not allocated "
                   "(`Engine.SceneWithoutEffectsDriftsAndAllocatesNothingElse`, and the no-thermal-fields test).\n")
