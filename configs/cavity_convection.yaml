@@ -14,7 +14,9 @@
 # Benchmark at Ra = 1e3: Nu = 1.118, u_max = 3.649 (vertical centreline), v_max = 3.697
 # (horizontal). Measured (steady, averaged over t = 0.5-1.0): 20 across Nu 1.125, u_max 3.575,
 # v_max 3.631; 40 across 1.1215, 3.632, 3.689 (tests/validation/test_buoyancy.cpp). Ra = 1e4
-# (2.243, 16.178, 19.617), 40 across to t = 0.5: 2.229, 15.79, 19.20.
+# (2.243, 16.178, 19.617), 40 across to t = 0.5: 2.229, 15.79, 19.20. Ra = 1e5 (4.519, 34.73,
+# 68.59; g = 71000, sound_speed 2665), 60 across to t = 0.2, averaged over t >= 0.12: 4.542,
+# 34.25, 67.55 (one run, 5 minutes here).
 title: Natural convection in a square cavity, Ra = 1e3, Pr = 0.71 (reduced units)
 dimension: 2
 domain:
