@@ -8,8 +8,7 @@
 namespace rheo {
 
 bool BodyForce::applies_to(int material) const {
-  return s_.materials.empty() ||
-         std::find(s_.materials.begin(), s_.materials.end(), material) != s_.materials.end();
+  return picks(s_.materials, material);
 }
 
 void BodyForce::force(State& st) {

@@ -1,9 +1,17 @@
 #pragma once
 // Material laws: equations of state and viscosity (MODEL.md sections 4 and 5).
 // Each law is a small value type with pure functions, testable without the solver.
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace rheo {
+
+// Whether a list of material indices (an effect's `materials` option) takes material m: an
+// empty list takes every material.
+inline bool picks(const std::vector<int>& materials, int m) {
+  return materials.empty() || std::find(materials.begin(), materials.end(), m) != materials.end();
+}
 
 enum class EosType { linear, cubic, tait_water, tait_general, ideal_gas };
 

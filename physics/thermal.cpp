@@ -144,16 +144,14 @@ void Heating::force(State& st) {
   for_each_owned(p, [&](std::size_t i) {
     if (p.hold_T[i]) return;
     if (surface_only_ && (p.surface.empty() || p.surface[i] != SurfaceClass::surface)) return;
-    if (materials_.empty() ||
-        std::find(materials_.begin(), materials_.end(), p.material[i]) != materials_.end())
-      p.de[i] += rate_;
+    if (picks(materials_, p.material[i])) p.de[i] += rate_;
   });
 }
 
 bool SurfaceHeat::heated(const Particles& p, std::size_t i) const {
   if (p.hold_T[i]) return false;
   if (!p.surface.empty() && p.surface[i] == SurfaceClass::bulk) return false;
-  return s_.materials.empty() || std::find(s_.materials.begin(), s_.materials.end(), p.material[i]) != s_.materials.end();
+  return picks(s_.materials, p.material[i]);
 }
 
 void SurfaceHeat::force(State& st) {
@@ -252,7 +250,7 @@ void Buoyancy::force(State& st) {
     if (p.motion[i] != Motion::free || p.phase[i] != Phase::fluid) return;
     const ExpansionLaw& law = laws_[static_cast<std::size_t>(p.material[i])];
     if (!law.given) return;
-    if (!materials_.empty() && std::find(materials_.begin(), materials_.end(), p.material[i]) == materials_.end()) return;
+    if (!picks(materials_, p.material[i])) return;
     p.a[i] += (law.density_ratio(p.T[i]) - 1.0) * g_;
   });
 }
@@ -376,7 +374,7 @@ EffectSpec surface_heat_spec() {
     // Particles that flow leave their lattice: a free fluid body, or a free body that can melt.
     const std::vector<int>& chosen = o.at("materials").materials;
     for (const BodyFacts& b : sc.bodies) {
-      const bool picked = chosen.empty() || std::find(chosen.begin(), chosen.end(), b.material) != chosen.end();
+      const bool picked = picks(chosen, b.material);
       const bool flows = b.motion == Motion::free && (b.phase == Phase::fluid || sc.has("phase_change"));
       if (picked && flows) {
         r.add("effects.surface_heat", "material '" + sc.materials[static_cast<std::size_t>(b.material)].name +
@@ -420,7 +418,7 @@ EffectSpec buoyancy_spec() {
     bool any = false;
     for (std::size_t k = 0; k < sc.materials.size(); ++k)
       any = any || (sc.materials[k].expansion.given &&
-                    (chosen.empty() || std::find(chosen.begin(), chosen.end(), static_cast<int>(k)) != chosen.end()));
+                    picks(chosen, static_cast<int>(k)));
     if (!any) r.add("effects.buoyancy", "none of its materials has an expansion law: give materials.NAME.expansion");
   };
   s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {

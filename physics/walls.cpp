@@ -136,8 +136,7 @@ EffectSpec walls_spec() {
     if (const OptionValues* b = sc.options("buoyancy")) {
       const std::vector<int>& chosen = b->at("materials").materials;
       for (std::size_t m = 0; m < sc.materials.size(); ++m) {
-        const bool picked = chosen.empty() || std::find(chosen.begin(), chosen.end(), static_cast<int>(m)) != chosen.end();
-        buoyancy.push_back(picked ? sc.materials[m].expansion : ExpansionLaw{});
+        buoyancy.push_back(picks(chosen, static_cast<int>(m)) ? sc.materials[m].expansion : ExpansionLaw{});
       }
     }
     const OptionValues* gravity = sc.options("gravity");
