@@ -271,6 +271,37 @@ std::optional<Vec> MapReader::vec(const std::string& key, bool required) {
   return out;
 }
 
+std::vector<double> MapReader::numbers(const std::string& key) {
+  known_.push_back(key);
+  std::vector<double> result;
+  if (!has(key)) {
+    error(key, "required: a list of numbers");
+    return result;
+  }
+  used_.insert(key);
+  const YAML::Node v = raw(key);
+  if (!v.IsSequence()) {
+    error(key, "expected a list of numbers, got " + describe(v));
+    return result;
+  }
+  bool ok = true;
+  for (const auto& item : v) {
+    double x = 0.0;
+    if (!item.IsScalar() || !YAML::convert<double>::decode(item, x) || !std::isfinite(x)) {
+      errors_.add(item.Mark(), path(key), "expected a finite number, got " + describe(item));
+      ok = false;
+      continue;
+    }
+    result.push_back(x);
+  }
+  if (!ok) result.clear();
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (double x : result) seq.push_back(x);
+  seq.SetStyle(YAML::EmitterStyle::Flow);
+  out_[key] = seq;
+  return result;
+}
+
 std::vector<std::string> MapReader::strings(const std::string& key,
                                             const std::vector<std::string>& def) {
   known_.push_back(key);

@@ -58,6 +58,8 @@ class MapReader {
   // A list of `dim` numbers.
   std::optional<Vec> vec(const std::string& key, bool required);
   std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& def);
+  // A required list of finite numbers (empty, with an error, when absent or malformed).
+  std::vector<double> numbers(const std::string& key);
 
   // Range checks on a value already read; report at the key.
   void require(bool ok, const std::string& key, const std::string& message);

@@ -354,11 +354,39 @@ ViscosityLaw read_viscosity(MapReader& mat) {
   mat.touch("viscosity");
   YAML::Node out(YAML::NodeType::Map);
   MapReader r(mat.errors(), raw, mat.path("viscosity"), out, mat.dim());
-  const std::string type = r.choice("type", {"constant", "power_law"}, "constant");
+  const std::string type = r.choice("type", {"constant", "power_law", "arrhenius", "table"}, "constant");
   if (type == "constant") {
     v.type = ViscosityType::constant;
     v.eta = r.number("eta").value_or(0.0);
     r.require(v.eta >= 0.0, "eta", "expected >= 0, got " + num(v.eta));
+  } else if (type == "arrhenius") {
+    v.type = ViscosityType::arrhenius;
+    v.eta = r.number("eta").value_or(1.0);
+    r.require(v.eta > 0.0, "eta", "expected > 0, got " + num(v.eta));
+    v.T_ref = r.number("T_ref").value_or(1.0);
+    v.activation = r.number("activation").value_or(0.0);
+    r.require(v.activation >= 0.0, "activation", "expected >= 0 (E_a / R, in temperature units), got " + num(v.activation));
+    v.T_zero = r.number("T_zero", 0.0);
+    r.require(v.T_ref > v.T_zero, "T_ref",
+              "expected above T_zero (" + num(v.T_zero) + ", the absolute zero on the scene's temperature scale)");
+    v.eta_max = r.number("eta_max", 1000.0 * v.eta);
+    r.require(v.eta_max >= v.eta, "eta_max", "expected >= eta (" + num(v.eta) + "), got " + num(v.eta_max));
+  } else if (type == "table") {
+    v.type = ViscosityType::table;
+    v.table_T = r.numbers("T");
+    v.table_eta = r.numbers("eta");
+    const std::size_t n = v.table_T.size();
+    if (n > 0 && v.table_eta.size() > 0) {
+      r.require(n >= 2, "T", "expected at least two temperatures");
+      r.require(v.table_eta.size() == n, "eta",
+                "expected one viscosity per temperature (" + num(n) + "), got " + num(v.table_eta.size()));
+      bool ascending = true, positive = true;
+      for (std::size_t k = 1; k < n; ++k) ascending = ascending && v.table_T[k] > v.table_T[k - 1];
+      for (double e : v.table_eta) positive = positive && e > 0.0;
+      r.require(ascending, "T", "expected strictly ascending temperatures");
+      r.require(positive, "eta", "expected every viscosity > 0 (interpolated in log(eta))");
+    }
+    if (n < 2 || v.table_eta.size() != n) v.table_T = {0.0, 1.0}, v.table_eta = {1.0, 1.0};  // after an error
   } else if (type == "power_law") {
     v.type = ViscosityType::power_law;
     v.eta0 = r.number("eta0").value_or(0.0);
@@ -373,6 +401,10 @@ ViscosityLaw read_viscosity(MapReader& mat) {
     r.require(tau0 >= 0.0, "K",
               "eta0*shear_rate0 - K*shear_rate0^n must be >= 0 (a non-negative yield stress)");
   }
+  v.mushy_ratio = r.number("mushy_ratio", 1.0);
+  r.require(v.mushy_ratio >= 1.0, "mushy_ratio",
+            "expected >= 1 (the viscosity of a fluid particle with no liquid left, over the liquid's), got " +
+                num(v.mushy_ratio));
   r.finish();
   mat.out()["viscosity"] = out;
   return v;
@@ -754,6 +786,7 @@ class SceneReader {
         m.c = r.number("sound_speed", 1.0);
         r.require(m.c > 0.0, "sound_speed", "expected > 0, got " + num(m.c));
         m.eos = read_eos(r, m.rho0, m.c, false);
+        viscosity_at[m.name] = r.mark("viscosity");
         m.viscosity = read_viscosity(r);
         m.thermal.specific_heat = r.number("specific_heat", 1.0);
         r.require(m.thermal.specific_heat > 0.0, "specific_heat", "expected > 0, got " + num(m.thermal.specific_heat));
@@ -854,8 +887,11 @@ class SceneReader {
     b.name = r.text("name", "body" + num(k));
     if (const auto mat = r.text("material")) b.material = std::max(material_index(r, "material", *mat, sc.materials), 0);
     b.phase = r.choice("phase", {"fluid", "solid"}, "fluid") == "solid" ? Phase::solid : Phase::fluid;
-    const std::string motion = r.choice("motion", {"free", "fixed", "prescribed"}, "free");
-    b.motion = motion == "fixed" ? Motion::fixed : motion == "prescribed" ? Motion::prescribed : Motion::free;
+    const std::string motion = r.choice("motion", {"free", "fixed", "prescribed", "anchored"}, "free");
+    b.motion = motion == "fixed"        ? Motion::fixed
+               : motion == "prescribed" ? Motion::prescribed
+               : motion == "anchored"   ? Motion::anchored
+                                        : Motion::free;
     read_body_geometry(r, path, b, bo, tally);
     b.allow_overlap = r.boolean("allow_overlap", false);
     tally.body_fields.emplace_back();
@@ -865,6 +901,14 @@ class SceneReader {
     r.require(!(b.motion == Motion::fixed && b.velocity.kind == VelocitySpec::Kind::constant &&
                 !b.velocity.value.isZero()),
               "velocity", "a fixed body cannot have a velocity; use motion: prescribed");
+    if (b.motion == Motion::anchored) {
+      r.require(b.velocity.kind == VelocitySpec::Kind::constant && b.velocity.value.isZero(), "velocity",
+                "an anchored body is held where it is until it melts: it cannot have a velocity");
+      r.require(b.phase == Phase::solid, "motion", "anchored holds a solid until it melts: give phase: solid");
+      r.require(facts.has("phase_change"), "motion",
+                "anchored bodies are freed when they melt, which needs effect 'phase_change' (without it use "
+                "motion: fixed)");
+    }
     if (domain_ok && tally.body_geometry_ok.back()) check_body_in_domain(r, b);
     r.finish();
     tally.out.push_back(bo);
@@ -1129,6 +1173,20 @@ class SceneReader {
       if (free_material[k] && sc.materials[k].eos.type == EosType::ideal_gas && !thermal)
         errors.add(eos_type_at[sc.materials[k].name], "materials." + sc.materials[k].name + ".eos.type",
                    "ideal_gas needs the specific energy: add effect 'heat_conduction', 'phase_change' or 'heating'");
+    for (const Material& m : sc.materials) {
+      if (!facts.has("viscosity")) break;
+      const ViscosityLaw& v = m.viscosity;
+      const std::string at = "materials." + m.name + ".viscosity";
+      if (v.depends_on_temperature() && !thermal)
+        errors.add(viscosity_at[m.name], at + ".type",
+                   "a viscosity that depends on temperature needs it: add effect 'heat_conduction', 'phase_change' "
+                   "or 'heating'");
+      if (v.depends_on_liquid_fraction() && !facts.has("phase_change"))
+        errors.add(viscosity_at[m.name], at + ".mushy_ratio", "a mushy zone needs effect 'phase_change'");
+      if (v.depends_on_liquid_fraction() && m.thermal.latent_heat <= 0.0)
+        errors.add(viscosity_at[m.name], at + ".mushy_ratio",
+                   "a mushy zone needs latent_heat > 0 (the band over which the liquid fraction goes from 0 to 1)");
+    }
     if (sc.rk_order >= 0 && sc.kernel_base != KernelBase::quintic)
       errors.add(top.mark("kernel"), "kernel", "RK kernels correct the quintic spline");
   
@@ -1144,7 +1202,7 @@ class SceneReader {
   int dim = 2;
   bool domain_ok = false;  // lo and hi read without errors: bodies are checked against them
   std::set<std::string> melting_materials;
-  std::map<std::string, YAML::Mark> material_at, eos_type_at;  // for the checks between sections
+  std::map<std::string, YAML::Mark> material_at, eos_type_at, viscosity_at;  // for the checks between sections
   std::map<std::string, YAML::Mark> effect_at;  // each listed effect's key
   Marks option_at;                              // each effect option the scene gives
   SceneFacts facts;

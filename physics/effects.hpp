@@ -92,7 +92,9 @@ class Gradients final : public Effect {
 // ---- viscosity law -----------------------------------------------------------------------
 class Viscosity final : public Effect {
  public:
-  Viscosity(std::vector<ViscosityLaw> laws, double c_visc) : laws_(std::move(laws)), c_visc_(c_visc) {}
+  // thermal: each material's thermal law, for the liquid fraction of a mushy zone.
+  Viscosity(std::vector<ViscosityLaw> laws, std::vector<ThermalLaw> thermal, double c_visc)
+      : laws_(std::move(laws)), thermal_(std::move(thermal)), c_visc_(c_visc) {}
   std::string name() const override { return "viscosity"; }
   unsigned stages() const override { return kPreForce; }
   bool needs_neighbors() const override { return false; }
@@ -102,6 +104,7 @@ class Viscosity final : public Effect {
 
  private:
   std::vector<ViscosityLaw> laws_;  // per material
+  std::vector<ThermalLaw> thermal_;  // per material
   double c_visc_;                   // viscous bound dt <= c_visc hh^2 rho / eta
 };
 

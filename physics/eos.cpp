@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,19 +48,49 @@ double EquationOfState::density(double P, double e) const {
   return rho0;
 }
 
-double ViscosityLaw::viscosity(double shear_rate) const {
-  if (type == ViscosityType::constant) return eta;
+namespace {
+double arrhenius(const ViscosityLaw& v, double T) {
+  const double above_zero = T - v.T_zero;
+  if (above_zero <= 0.0) return v.eta_max;
+  return std::min(v.eta_max, v.eta * std::exp(v.activation * (1.0 / above_zero - 1.0 / (v.T_ref - v.T_zero))));
+}
+
+double tabulated(const ViscosityLaw& v, double T) {
+  const std::vector<double>& Ts = v.table_T;
+  if (T <= Ts.front()) return v.table_eta.front();
+  if (T >= Ts.back()) return v.table_eta.back();
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(Ts.begin(), Ts.end(), T) - Ts.begin());
+  const double s = (T - Ts[k - 1]) / (Ts[k] - Ts[k - 1]);
+  return std::exp((1.0 - s) * std::log(v.table_eta[k - 1]) + s * std::log(v.table_eta[k]));
+}
+
+double shear_law(const ViscosityLaw& v, double shear_rate) {
   // Regularised power law, continuous at shear_rate0: tau0 = eta0*gd0 - K*gd0^n.
-  if (shear_rate <= shear_rate0) return eta0;
-  const double tau0 = eta0 * shear_rate0 - K * std::pow(shear_rate0, n);
-  return K * std::pow(shear_rate, n - 1.0) + tau0 / shear_rate;
+  if (shear_rate <= v.shear_rate0) return v.eta0;
+  const double tau0 = v.eta0 * v.shear_rate0 - v.K * std::pow(v.shear_rate0, v.n);
+  return v.K * std::pow(shear_rate, v.n - 1.0) + tau0 / shear_rate;
+}
+}  // namespace
+
+double ViscosityLaw::viscosity(double shear_rate, double T, double liquid_fraction) const {
+  double mu = eta;
+  switch (type) {
+    case ViscosityType::constant: break;
+    case ViscosityType::power_law: mu = shear_law(*this, shear_rate); break;
+    case ViscosityType::arrhenius: mu = arrhenius(*this, T); break;
+    case ViscosityType::table: mu = tabulated(*this, T); break;
+  }
+  if (mushy_ratio != 1.0) mu *= std::pow(mushy_ratio, 1.0 - liquid_fraction);
+  return mu;
 }
 
 double ViscosityLaw::max_viscosity() const {
-  if (type == ViscosityType::constant) return eta;
+  if (type == ViscosityType::arrhenius) return eta_max * mushy_ratio;
+  if (type == ViscosityType::table) return *std::max_element(table_eta.begin(), table_eta.end()) * mushy_ratio;
+  if (type == ViscosityType::constant) return eta * mushy_ratio;
   // For n < 1 the law decreases above shear_rate0; for n > 1 it grows without bound, and the
   // bound is taken from the current particle viscosities instead.
-  return eta0;
+  return eta0 * mushy_ratio;
 }
 
 }  // namespace rheo

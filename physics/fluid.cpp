@@ -205,10 +205,15 @@ void Viscosity::pre_force(State& st) {
   Particles& p = st.p;
   const bool have_grad = !p.grad_v.empty();
   for_each_owned(p, [&](std::size_t i) {
-    const ViscosityLaw& law = laws_[static_cast<std::size_t>(p.material[i])];
-    // A constant law ignores the shear rate (grad v is there for the artificial viscosity).
-    const double gd = have_grad && law.type != ViscosityType::constant ? formula::shear_rate(p.grad_v[i]) : 0.0;
-    p.eta[i] = law.viscosity(gd);
+    const auto m = static_cast<std::size_t>(p.material[i]);
+    const ViscosityLaw& law = laws_[m];
+    // Each law reads only what it depends on: a constant law ignores the shear rate (grad v is
+    // there for the artificial viscosity); the scene reader has checked that T and e exist for
+    // the laws that read them.
+    const double gd = have_grad && law.type == ViscosityType::power_law ? formula::shear_rate(p.grad_v[i]) : 0.0;
+    const double T = law.depends_on_temperature() ? p.T[i] : 0.0;
+    const double phi = law.depends_on_liquid_fraction() ? thermal_[m].liquid_fraction(p.e[i]) : 1.0;
+    p.eta[i] = law.viscosity(gd, T, phi);
   });
 }
 

@@ -197,7 +197,7 @@ EffectSpec viscosity_spec() {
     if (!sc.has("pressure")) check_fluid_meets_solid(sc, r);
   };
   s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
-    return std::make_unique<Viscosity>(sc.laws(&Material::viscosity), o->number("c_visc"));
+    return std::make_unique<Viscosity>(sc.laws(&Material::viscosity), sc.laws(&Material::thermal), o->number("c_visc"));
   };
   return s;
 }

@@ -30,18 +30,31 @@ struct EquationOfState {
   double density(double P, double e = 0.0) const;
 };
 
-enum class ViscosityType { constant, power_law };
+enum class ViscosityType { constant, power_law, arrhenius, table };
 
 struct ViscosityLaw {
   ViscosityType type = ViscosityType::constant;
-  double eta = 0.0;          // constant dynamic viscosity
+  double eta = 0.0;          // constant dynamic viscosity; arrhenius: the viscosity at T_ref
   double eta0 = 0.0;         // power law: plateau viscosity below shear_rate0
   double shear_rate0 = 1.0;  // power law: critical shear rate
   double K = 0.0;            // power law: consistency
   double n = 1.0;            // power law: exponent
+  // arrhenius: eta exp(activation (1/(T - T_zero) - 1/(T_ref - T_zero))), at most eta_max (also
+  // at or below T_zero, the absolute zero on the scene's temperature scale); activation = E_a / R.
+  double T_ref = 0.0, activation = 0.0, T_zero = 0.0, eta_max = 0.0;
+  // table: viscosity table_eta[k] at temperature table_T[k] (ascending), interpolated linearly in
+  // log(eta), constant beyond the ends.
+  std::vector<double> table_T, table_eta;
+  // Mushy zone: the viscosity is multiplied by mushy_ratio^(1 - liquid fraction), rising
+  // smoothly (exponentially in the solid fraction) from the liquid's at fraction 1 to mushy_ratio
+  // times it at 0. 1: no mushy zone.
+  double mushy_ratio = 1.0;
 
-  // Dynamic viscosity at shear rate gamma_dot = sqrt(2 D:D).
-  double viscosity(double shear_rate) const;
+  bool depends_on_temperature() const { return type == ViscosityType::arrhenius || type == ViscosityType::table; }
+  bool depends_on_liquid_fraction() const { return mushy_ratio != 1.0; }
+  // Dynamic viscosity at shear rate gamma_dot = sqrt(2 D:D), temperature T and liquid fraction
+  // (each read only by the laws that depend on it).
+  double viscosity(double shear_rate, double T = 0.0, double liquid_fraction = 1.0) const;
   // Largest viscosity the law can produce (for the viscous time-step bound).
   double max_viscosity() const;
 };

@@ -148,7 +148,7 @@ std::vector<bool> SceneFacts::can_be_solid() const {
   std::vector<bool> solid(materials.size(), false);
   const bool freezes = has("phase_change");
   for (const BodyFacts& b : bodies)
-    if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size() && b.motion == Motion::free &&
+    if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size() && changes_phase(b.motion) &&
         (b.phase == Phase::solid || freezes))
       solid[static_cast<std::size_t>(b.material)] = true;
   return solid;
@@ -157,7 +157,7 @@ std::vector<bool> SceneFacts::can_be_solid() const {
 std::vector<bool> SceneFacts::free_materials() const {
   std::vector<bool> free(materials.size(), false);
   for (const BodyFacts& b : bodies)
-    if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size() && b.motion == Motion::free)
+    if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size() && changes_phase(b.motion))
       free[static_cast<std::size_t>(b.material)] = true;
   return free;
 }

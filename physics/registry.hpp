@@ -137,11 +137,12 @@ struct SceneFacts {
   // Whether a listed effect declares that it allocates field f (e.g. the specific energy).
   bool needs(Field f) const;
   bool has_body(Phase phase) const;
-  // Per material: whether it is, or can become, a free solid (a solid free body, or a free fluid
-  // body that can freeze), and whether it forms a wall (a solid body that is not free).
+  // Per material: whether it is, or can become, a free solid (a solid free or anchored body, or a
+  // free fluid body that can freeze), and whether it forms a wall (a solid body that is not free;
+  // an anchored solid is a wall until it melts).
   std::vector<bool> can_be_solid() const;
   std::vector<bool> walls() const;
-  // Per material: whether a free body is made of it (walls never change phase or flow).
+  // Per material: whether a free or anchored body is made of it (walls never change phase or flow).
   std::vector<bool> free_materials() const;
   // One law of every material, in material order (what an effect evaluates per particle).
   template <class Law>

@@ -77,31 +77,54 @@ void HeatConduction::diagnostics(const State& st, std::vector<double>& d) const 
   d.push_back(st.comm->max(t_max));
 }
 
-int PhaseChange::update(State& st, std::size_t i) const {
-  Particles& p = st.p;
+int PhaseChange::decide(const State& st, std::size_t i) const {
+  const Particles& p = st.p;
   const ThermalLaw& t = law(p, i);
   const double e_solid = t.specific_heat * t.melt_temperature;
   const double band = t.latent_heat > 0.0 ? t.latent_heat : t.specific_heat * band_T_;
-  if (p.phase[i] == Phase::fluid && p.e[i] < e_solid) {
-    p.phase[i] = Phase::solid;
-    return -1;
-  }
-  if (p.phase[i] == Phase::solid && p.e[i] > e_solid + band) {
-    p.phase[i] = Phase::fluid;
-    return 1;
-  }
+  if (p.phase[i] == Phase::fluid && p.e[i] < e_solid) return -1;
+  if (p.phase[i] == Phase::solid && p.e[i] > e_solid + band) return 1;
   return 0;
+}
+
+int PhaseChange::update(State& st, std::size_t i) const {
+  const int change = decide(st, i);
+  if (change != 0) st.p.phase[i] = change < 0 ? Phase::solid : Phase::fluid;
+  return change;
+}
+
+bool PhaseChange::touches_anchored_solid(const State& st, std::size_t i) {
+  const Particles& p = st.p;
+  if (st.neighbors.rows() <= i) return false;  // no effect needs neighbours: nothing to anchor to
+  for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+    const std::uint32_t j = st.neighbors.j(i, q);
+    if (p.phase[j] == Phase::solid && p.motion[j] == Motion::anchored) return true;
+  }
+  return false;
 }
 
 void PhaseChange::post_drift(State& st) {
   Particles& p = st.p;
+  // Walls (fixed or driven solids) never melt: they are boundaries, not material. Every decision
+  // reads the phases and motions the step started with (owned and halo copies alike), so it does
+  // not depend on the order of the loop or on the ranks: first decide, then apply.
+  changes_.clear();
+  for (std::size_t i = 0; i < p.n_local; ++i)
+    if (changes_phase(p.motion[i]))
+      if (const int change = decide(st, i); change != 0) changes_.push_back({i, change, false});
+  // A free particle that freezes against an anchored solid is anchored too (it solidifies onto
+  // the solid attached to the container); elsewhere it stays free (a crystal in the melt).
+  for (Change& c : changes_) c.anchor = c.change < 0 && p.motion[c.i] == Motion::free && touches_anchored_solid(st, c.i);
   std::size_t froze = 0, melted = 0;
-  // Walls (fixed or driven solids) never melt: they are boundaries, not material.
-  for (std::size_t i = 0; i < p.n_local; ++i) {
-    if (p.motion[i] != Motion::free) continue;
-    const int change = update(st, i);
-    froze += change < 0;
-    melted += change > 0;
+  for (const Change& c : changes_) {
+    p.phase[c.i] = c.change < 0 ? Phase::solid : Phase::fluid;
+    if (c.change > 0 && p.motion[c.i] == Motion::anchored) p.motion[c.i] = Motion::free;
+    if (c.anchor) {
+      p.motion[c.i] = Motion::anchored;
+      p.v[c.i].setZero();
+    }
+    froze += c.change < 0;
+    melted += c.change > 0;
   }
   froze_ += froze;
   melted_ += melted;
@@ -114,7 +137,7 @@ void PhaseChange::diagnostics(const State& st, std::vector<double>& d) const {
   const Particles& p = st.p;
   ExactSum solid_sum, mass_sum, liquid_sum;
   for (std::size_t i = 0; i < p.n_local; ++i) {
-    if (p.motion[i] != Motion::free) continue;
+    if (!changes_phase(p.motion[i])) continue;
     mass_sum += p.m[i];
     if (p.phase[i] == Phase::solid) solid_sum += p.m[i];
     liquid_sum += p.m[i] * law(p, i).liquid_fraction(p.e[i]);
@@ -375,7 +398,8 @@ EffectSpec surface_heat_spec() {
     const std::vector<int>& chosen = o.at("materials").materials;
     for (const BodyFacts& b : sc.bodies) {
       const bool picked = picks(chosen, b.material);
-      const bool flows = b.motion == Motion::free && (b.phase == Phase::fluid || sc.has("phase_change"));
+      const bool flows = (b.motion == Motion::free && b.phase == Phase::fluid) ||
+                         (changes_phase(b.motion) && sc.has("phase_change"));
       if (picked && flows) {
         r.add("effects.surface_heat", "material '" + sc.materials[static_cast<std::size_t>(b.material)].name +
                                           "' flows (a free fluid body, or one that can melt): add effect 'surface' "
@@ -439,8 +463,8 @@ EffectSpec phase_change_spec() {
                    .at_least(0)};
   s.stages = kPostDrift;
   s.allocates = {Field::thermal};
-  s.columns = {{"solid_fraction", "", "solid share of the free particles' mass"},
-               {"liquid_mass", "mass", "sum of m x liquid fraction over free particles"},
+  s.columns = {{"solid_fraction", "", "solid share of the mass of the free and anchored particles"},
+               {"liquid_mass", "mass", "sum of m x liquid fraction over the free and anchored particles"},
                {"froze_total", "", "freezing events so far"},
                {"melted_total", "", "melting events so far"}};
   s.rules = {{"`phase_change`, and the material of a free body has no `melt_temperature`", "`materials.NAME`",

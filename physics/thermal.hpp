@@ -88,12 +88,20 @@ class PhaseChange final : public ThermalEffect {
   // The running totals of froze_total and melted_total go into checkpoints.
   void save_state(Diagnostics& d) const override;
   void load_state(const Diagnostics& d) override;
-  // Applies the phase rule to particle i; returns +1 melted, -1 froze, 0 unchanged.
+  // The phase rule for particle i: +1 melts, -1 freezes, 0 unchanged; update() also applies it.
+  int decide(const State& st, std::size_t i) const;
   int update(State& st, std::size_t i) const;
 
  private:
+  struct Change {
+    std::size_t i;
+    int change;   // as decide()
+    bool anchor;  // a freezing free particle next to an anchored solid
+  };
+  static bool touches_anchored_solid(const State& st, std::size_t i);
   double band_T_;
   std::size_t froze_ = 0, melted_ = 0;
+  std::vector<Change> changes_;  // this step's, reused
 };
 
 // Volumetric heating: de/dt += rate for particles of the listed materials (all if empty), or

@@ -366,6 +366,7 @@ void Simulation::step() {
   {
     ScopedTimer t(timers_, "integrate");
     for_each_owned(p, [&](std::size_t i) {
+      // An anchored particle's velocity is zero (phase_change sets it when it anchors one).
       if (p.motion[i] != Motion::fixed) p.x[i] += dt * p.v[i];
       if (density && p.phase[i] == Phase::fluid) p.rho[i] += 0.5 * dt * p.drho[i];
     });

@@ -19,8 +19,12 @@ enum class Phase : std::uint8_t { fluid = 0, solid = 1 };
 enum class SurfaceClass : std::uint8_t { bulk = 0, layer = 1, surface = 2, splash = 3 };
 
 // How a particle moves: integrated by the forces, held fixed, or moved at its own (constant)
-// velocity regardless of forces (a driven wall).
-enum class Motion : std::uint8_t { free = 0, fixed = 1, prescribed = 2 };
+// velocity regardless of forces (a driven wall); `anchored`: held fixed while solid, made free by
+// `phase_change` when it melts (a solid attached to its container).
+enum class Motion : std::uint8_t { free = 0, fixed = 1, prescribed = 2, anchored = 3 };
+
+// Whether a particle of this motion is material that can change phase (walls never do).
+inline bool changes_phase(Motion m) { return m == Motion::free || m == Motion::anchored; }
 
 // A user's mistake in a scene: reported with exit code 2.
 struct InputError : std::runtime_error {

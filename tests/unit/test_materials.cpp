@@ -65,6 +65,42 @@ TEST(ViscosityLaw, PowerLawIsContinuousAtTheCriticalRate) {
   EXPECT_DOUBLE_EQ(c.viscosity(123.0), 0.3);
 }
 
+// Arrhenius: eta at T_ref, exp(activation (1/T' - 1/T_ref')) on the absolute scale, capped;
+// the table interpolates log(eta) and holds its ends; the mushy factor goes from 1 at liquid
+// fraction 1 to mushy_ratio at 0, exponentially, on top of any law.
+TEST(ViscosityLaw, TemperatureLawsAndTheMushyZone) {
+  ViscosityLaw a;
+  a.type = ViscosityType::arrhenius;
+  a.eta = 2.0;
+  a.T_ref = 20.0;
+  a.T_zero = -273.15;
+  a.activation = 1500.0;
+  a.eta_max = 50.0;
+  EXPECT_DOUBLE_EQ(a.viscosity(0.0, 20.0), 2.0);
+  EXPECT_NEAR(a.viscosity(0.0, 40.0), 2.0 * std::exp(1500.0 * (1.0 / 313.15 - 1.0 / 293.15)), 1e-12);
+  EXPECT_LT(a.viscosity(0.0, 40.0), 2.0);
+  EXPECT_DOUBLE_EQ(a.viscosity(0.0, -200.0), 50.0);  // capped
+  EXPECT_DOUBLE_EQ(a.viscosity(0.0, -300.0), 50.0);  // below absolute zero: the cap
+  ViscosityLaw t;
+  t.type = ViscosityType::table;
+  t.table_T = {0.0, 10.0, 20.0};
+  t.table_eta = {1.0, 4.0, 2.0};
+  EXPECT_DOUBLE_EQ(t.viscosity(0.0, -5.0), 1.0);
+  EXPECT_NEAR(t.viscosity(0.0, 5.0), 2.0, 1e-12);  // geometric mean of 1 and 4
+  EXPECT_DOUBLE_EQ(t.viscosity(0.0, 10.0), 4.0);
+  EXPECT_NEAR(t.viscosity(0.0, 17.5), std::exp(0.25 * std::log(4.0) + 0.75 * std::log(2.0)), 1e-12);
+  EXPECT_DOUBLE_EQ(t.viscosity(0.0, 99.0), 2.0);
+  ViscosityLaw m;
+  m.eta = 0.5;
+  m.mushy_ratio = 100.0;
+  EXPECT_DOUBLE_EQ(m.viscosity(0.0, 0.0, 1.0), 0.5);
+  EXPECT_NEAR(m.viscosity(0.0, 0.0, 0.5), 5.0, 1e-12);
+  EXPECT_NEAR(m.viscosity(0.0, 0.0, 0.0), 50.0, 1e-12);
+  t.mushy_ratio = 100.0;
+  EXPECT_NEAR(t.viscosity(0.0, 5.0, 0.0), 200.0, 1e-9);
+  for (double phi = 0.0; phi < 1.0; phi += 0.05) EXPECT_GT(m.viscosity(0.0, 0.0, phi), m.viscosity(0.0, 0.0, phi + 0.05));
+}
+
 TEST(Formulas, ShearRateOfSimpleShear) {
   Mat g = Mat::Zero();
   g(0, 1) = 2.0;  // u = 2 y

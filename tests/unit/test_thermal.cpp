@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "physics/effects.hpp"
 #include "physics/thermal.hpp"
 #include "tests/scenes.hpp"
 #include "tests/test_util.hpp"
@@ -298,6 +299,164 @@ TEST(Thermal, PhaseChangeWithoutLatentHeatOrBandIsRefused) {
     EXPECT_NE(e.messages[0].find("effects.phase_change: material 'wax' has no latent heat"), std::string::npos);
   }
   EXPECT_NO_THROW(load_scene_text(no_latent, "box.yaml", {"effects.phase_change.temperature_band=0.01"}));
+}
+
+// An anchored solid is freed when it melts; a free particle that freezes next to an anchored
+// solid is anchored (velocity zeroed), one that freezes elsewhere stays free. Every decision reads
+// the phases and motions the step started with: particle 2 freezes next to particle 1, which melts
+// in the same step, and is anchored by it all the same.
+TEST(Thermal, AnchoredSolidsAreFreedWhenTheyMeltAndCatchWhatFreezesOnThem) {
+  State st;
+  st.rest_density.assign(1, 1.0);
+  const Motion motions[] = {Motion::anchored, Motion::anchored, Motion::free, Motion::free, Motion::free};
+  const Phase phases[] = {Phase::solid, Phase::solid, Phase::fluid, Phase::fluid, Phase::fluid};
+  for (int k = 0; k < 5; ++k)
+    st.p.add(Vec(3.0 * k, 0, 0), Vec(0, 1, 0), 1.0, 0, phases[k], motions[k]);
+  st.p.add(Vec(-1.0, 0, 0), Vec(0, 1, 0), 1.0, 0, Phase::fluid, Motion::free);  // next to 0
+  st.p.allocate(Field::thermal);
+  const double e[] = {12.0, 20.0, 1.0, 1.0, 20.0, 1.0};  // plateau 10-14
+  for (std::size_t i = 0; i < st.p.n_local; ++i) st.p.e[i] = e[i];
+  st.neighbors.build(st.p, 3.5);  // neighbours: 5-0, 0-1, 1-2, 2-3, 3-4
+  st.mark_neighbourhoods();
+  PhaseChange phase({wax()}, 0.0);
+  phase.post_drift(st);
+  EXPECT_EQ(st.p.phase[0], Phase::solid);  // on the plateau: stays anchored
+  EXPECT_EQ(st.p.motion[0], Motion::anchored);
+  EXPECT_EQ(st.p.phase[1], Phase::fluid);  // melted: freed
+  EXPECT_EQ(st.p.motion[1], Motion::free);
+  EXPECT_EQ(st.p.phase[2], Phase::solid);  // froze next to 1, anchored when the step began
+  EXPECT_EQ(st.p.motion[2], Motion::anchored);
+  EXPECT_EQ(st.p.motion[3], Motion::free);  // froze, no anchored neighbour
+  EXPECT_EQ(st.p.phase[5], Phase::solid);   // froze next to 0: anchored, at rest
+  EXPECT_EQ(st.p.motion[5], Motion::anchored);
+  EXPECT_EQ(st.p.v[5], Vec::Zero());
+  EXPECT_EQ(st.p.v[3], Vec(0, 1, 0));
+  std::vector<double> d;
+  phase.diagnostics(st, d);
+  EXPECT_DOUBLE_EQ(d[0], 4.0 / 6.0);  // solid share of the free and anchored mass
+  EXPECT_DOUBLE_EQ(d[2], 3.0);        // froze
+  EXPECT_DOUBLE_EQ(d[3], 1.0);        // melted
+}
+
+TEST(Thermal, AnchoredBodyRules) {
+  auto refused = [](const std::string& text, const std::string& want) {
+    try {
+      load_scene_text(text, "a.yaml");
+      ADD_FAILURE() << "accepted: " << want;
+    } catch (const SceneError& e) {
+      bool found = false;
+      for (const auto& m : e.messages) found = found || m.find(want) != std::string::npos;
+      EXPECT_TRUE(found) << e.messages[0];
+    }
+  };
+  const std::string ok = R"(dimension: 2
+domain: {lo: [0, 0], hi: [12, 12], boundary: [periodic, periodic]}
+kernel: {type: quintic, support_radius: 3.0}
+materials:
+  wax: {density: 1, sound_speed: 10, conductivity: 1, melt_temperature: 1, latent_heat: 1}
+bodies:
+  - {material: wax, phase: solid, motion: anchored, shape: {type: box, lo: [0, 0], hi: [12, 12]},
+     lattice: {type: square, spacing: 1.0}}
+effects:
+  heat_conduction: {}
+  phase_change: {}
+time: {dt: 0.001, steps: 1}
+)";
+  EXPECT_NO_THROW(load_scene_text(ok, "a.yaml"));
+  refused(test::replaced(ok, "  phase_change: {}\n", ""), "bodies[0].motion: anchored bodies are freed when they melt");
+  refused(test::replaced(ok, "phase: solid, ", ""), "bodies[0].motion: anchored holds a solid until it melts");
+  refused(test::replaced(ok, "motion: anchored,", "motion: anchored, velocity: [1, 0],"),
+          "bodies[0].velocity: an anchored body is held where it is");
+  refused(test::replaced(ok, "motion: anchored", "motion: anchord"), "bodies[0].motion");
+  refused(test::replaced(ok, ", melt_temperature: 1", ""), "materials.wax: effect 'phase_change' needs melt_temperature");
+}
+
+// Temperature-dependent viscosity: each fluid particle's eta is its law at its own temperature
+// and liquid fraction (a hot and a cold half of a periodic box, one freezing particle).
+TEST(Thermal, ViscosityFollowsTemperatureAndLiquidFraction) {
+  const std::string text = R"(dimension: 2
+domain: {lo: [0, 0], hi: [12, 12], boundary: [periodic, periodic]}
+kernel: {type: quintic, support_radius: 3.0}
+materials:
+  melt: {density: 1, sound_speed: 10, conductivity: 0.01, melt_temperature: 1, latent_heat: 2,
+         viscosity: {type: table, T: [1, 3], eta: [0.1, 0.01], mushy_ratio: 50}}
+bodies:
+  - {material: melt, shape: {type: box, lo: [0, 0], hi: [6, 12]}, lattice: {type: square, spacing: 1.0}, temperature: 3}
+  - {material: melt, shape: {type: box, lo: [6, 0], hi: [12, 12]}, lattice: {type: square, spacing: 1.0}, temperature: 1.5}
+effects:
+  continuity: {}
+  pressure: {}
+  viscosity: {}
+  heat_conduction: {}
+  phase_change: {}
+time: {dt: 0.001, steps: 2}
+)";
+  const Scene sc = load_scene_text(text, "v.yaml");
+  auto sim = test::run(sc);
+  Particles& p = sim->state().p;
+  const ViscosityLaw& law = sc.materials[0].viscosity;
+  const ThermalLaw& th = sc.materials[0].thermal;
+  int hot = 0, warm = 0;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const double expect = law.viscosity(0.0, p.T[i], th.liquid_fraction(p.e[i]));
+    EXPECT_NEAR(p.eta[i], expect, 1e-12 * expect) << i;
+    if (p.x[i][0] < 5) hot += std::abs(p.eta[i] - 0.01) < 1e-6;
+    if (p.x[i][0] > 7 && p.x[i][0] < 11) warm += std::abs(p.eta[i] - std::pow(10.0, -1.25)) < 1e-4;
+  }
+  EXPECT_GE(hot, 48);   // T = 3: the table's end
+  EXPECT_GE(warm, 48);  // T = 1.5: a quarter of the way in log(eta)
+  // One particle in the band (liquid fraction 0.25) and at T_m: 50^0.75 times the table at T = 1.
+  p.e[0] = th.specific_heat * th.melt_temperature + 0.25 * th.latent_heat;
+  p.T[0] = th.temperature(p.e[0]);
+  Viscosity({law}, {th}, 0.125).pre_force(sim->state());
+  EXPECT_NEAR(p.eta[0], 0.1 * std::pow(50.0, 0.75), 1e-9);
+}
+
+TEST(Thermal, ViscosityLawRules) {
+  auto refused = [](const std::string& text, const std::string& want) {
+    try {
+      load_scene_text(text, "v.yaml");
+      ADD_FAILURE() << "accepted: " << want;
+    } catch (const SceneError& e) {
+      bool found = false;
+      for (const auto& m : e.messages) found = found || m.find(want) != std::string::npos;
+      EXPECT_TRUE(found) << e.messages[0];
+    }
+  };
+  const std::string ok = R"(dimension: 2
+domain: {lo: [0, 0], hi: [12, 12], boundary: [periodic, periodic]}
+kernel: {type: quintic, support_radius: 3.0}
+materials:
+  melt: {density: 1, sound_speed: 10, conductivity: 1, melt_temperature: 1, latent_heat: 2,
+         viscosity: {type: arrhenius, eta: 0.1, T_ref: 20, activation: 2000, T_zero: -273.15}}
+bodies:
+  - {material: melt, shape: {type: box, lo: [0, 0], hi: [12, 12]}, lattice: {type: square, spacing: 1.0}, temperature: 30}
+effects:
+  viscosity: {}
+  heat_conduction: {}
+  phase_change: {}
+time: {dt: 0.001, steps: 1}
+)";
+  EXPECT_NO_THROW(load_scene_text(ok, "v.yaml"));
+  const std::string table = test::replaced(ok, "type: arrhenius, eta: 0.1, T_ref: 20, activation: 2000, T_zero: -273.15",
+                                           "type: table, T: [0, 10], eta: [2, 1], mushy_ratio: 10");
+  EXPECT_NO_THROW(load_scene_text(table, "v.yaml"));
+  const std::string cold = test::replaced(test::replaced(ok, "  heat_conduction: {}\n", ""), "  phase_change: {}\n", "");
+  refused(cold, "materials.melt.viscosity.type: a viscosity that depends on temperature needs it");
+  refused(test::replaced(ok, "eta: 0.1,", "eta: 0,"), "materials.melt.viscosity.eta: expected > 0");
+  refused(test::replaced(ok, "T_ref: 20", "T_ref: -300"), "materials.melt.viscosity.T_ref: expected above T_zero");
+  refused(test::replaced(ok, "activation: 2000", "activation: -1"), "materials.melt.viscosity.activation: expected >= 0");
+  refused(test::replaced(ok, "T_zero: -273.15", "T_zero: -273.15, eta_max: 0.01"), "materials.melt.viscosity.eta_max");
+  refused(test::replaced(ok, ", activation: 2000", ""), "materials.melt.viscosity.activation");
+  refused(test::replaced(table, "T: [0, 10]", "T: [10, 0]"), "materials.melt.viscosity.T: expected strictly ascending");
+  refused(test::replaced(table, "eta: [2, 1]", "eta: [2, 1, 3]"), "materials.melt.viscosity.eta: expected one viscosity per temperature");
+  refused(test::replaced(table, "eta: [2, 1]", "eta: [2, 0]"), "materials.melt.viscosity.eta: expected every viscosity > 0");
+  refused(test::replaced(table, "eta: [2, 1]", "eta: [2, hot]"), "materials.melt.viscosity.eta: expected a finite number");
+  refused(test::replaced(table, "T: [0, 10]", "T: 5"), "materials.melt.viscosity.T: expected a list of numbers");
+  refused(test::replaced(table, "T: [0, 10], ", ""), "materials.melt.viscosity.T: required");
+  refused(test::replaced(table, "mushy_ratio: 10", "mushy_ratio: 0.5"), "materials.melt.viscosity.mushy_ratio: expected >= 1");
+  refused(test::replaced(table, ", latent_heat: 2", ""), "materials.melt.viscosity.mushy_ratio: a mushy zone needs latent_heat > 0");
+  refused(test::replaced(table, "  phase_change: {}\n", ""), "materials.melt.viscosity.mushy_ratio: a mushy zone needs effect 'phase_change'");
 }
 
 }  // namespace
