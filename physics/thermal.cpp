@@ -23,7 +23,7 @@ void HeatConduction::pre_force(State& st) {
     double num = 0.0, den = 0.0;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors.j(i, q);
-      if (p.hold_T[j]) continue;
+      if (p.hold_T[j] || law(p, j).conductivity <= 0.0) continue;
       const double w = kv.value(q, (p.x[i] - p.x[j]).squaredNorm());
       num += w * p.T[j];
       den += w;

@@ -53,10 +53,11 @@ class TemperatureFromEnergy final : public ThermalEffect {
 // The conduction sum and its time-step bound.
 class HeatConduction final : public ThermalEffect {
  public:
-  // mirrored: a held particle with free neighbours takes T = 2 T_held - (their kernel-weighted
-  // mean T), so that T_held sits on the plane between them and it (the face of a wall of held
-  // rows), as the walls' mirrored velocity puts the no-slip plane there; otherwise a held
-  // particle imposes T_held at its own centre.
+  // mirrored: a held particle with conducting neighbours that are not held takes T = 2 T_held -
+  // (their kernel-weighted mean T), so that T_held sits on the plane between them and it (the
+  // face of a wall of held rows), as the walls' mirrored velocity puts the no-slip plane there;
+  // otherwise a held particle imposes T_held at its own centre. Neighbours of conductivity 0 (an
+  // insulating wall meeting the held one at a corner) carry no temperature and are left out.
   HeatConduction(std::vector<ThermalLaw> laws, bool harmonic, double c_heat, bool mirrored = false)
       : ThermalEffect(std::move(laws)), harmonic_(harmonic), c_heat_(c_heat), mirrored_(mirrored) {}
   std::string name() const override { return "heat_conduction"; }

@@ -32,6 +32,7 @@ rheo_test_executable(validation_tests validation 900
   validation/test_thermal_validation.cpp
   validation/test_surface_heat.cpp
   validation/test_buoyancy.cpp
+  validation/test_gallium.cpp
   validation/test_solid_scenes.cpp
 )
 

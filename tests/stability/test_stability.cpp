@@ -744,5 +744,40 @@ TEST(Stability, RayleighBenardStrongBuoyancy) {
   EXPECT_LT(mean_hi, 0.75);
 }
 
+TEST(Stability, AnchoredSolidMeltingIntoAThinLayer) {
+  const Scene sc = stability_scene("melting_wall");
+  const double t_cold = (28.3 - 29.78) / 8.22;
+  Guard guard(sc, vec2(0, 0), 0.95, 1.05, -1.0);
+  std::unordered_map<std::uint64_t, Vec> start;  // the anchored particles' first positions, by id
+  double t_min = 1.0, t_max = 0.0, moved = 0.0;
+  auto sim = test::run(sc, [&](Simulation& s) {
+    guard(s);
+    const Particles& p = s.state().p;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      if (p.material[i] != 0) continue;  // the held walls' mirrored T lies outside on purpose
+      t_min = std::min(t_min, p.T[i]);
+      t_max = std::max(t_max, p.T[i]);
+      if (p.motion[i] != Motion::anchored) continue;
+      auto [it, first] = start.emplace(p.id[i], p.x[i]);
+      if (!first) moved = std::max(moved, (p.x[i] - it->second).norm());
+    }
+  });
+  guard.finish("melting-wall");
+  const Particles& p = sim->state().p;
+  const ThermalLaw& th = sc.materials[0].thermal;
+  double liquid = 0.0, mass = 0.0;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    if (p.material[i] != 0) continue;
+    liquid += p.m[i] * th.liquid_fraction(p.e[i]);
+    mass += p.m[i];
+  }
+  std::printf("melting-wall: T in [%.6f, %.6f]; anchored particles moved at most %g; melted fraction %.4f; t = %.4g\n",
+              t_min, t_max, moved, liquid / mass, sim->state().time);
+  EXPECT_GE(t_min, t_cold - 1e-9);
+  EXPECT_LE(t_max, 1.0 + 1e-9);
+  EXPECT_EQ(moved, 0.0);
+  EXPECT_GT(liquid / mass, long_form() ? 0.15 : 0.05);
+}
+
 }  // namespace
 }  // namespace rheo
