@@ -33,6 +33,7 @@ rheo_test_executable(validation_tests validation 900
   validation/test_surface_heat.cpp
   validation/test_buoyancy.cpp
   validation/test_gallium.cpp
+  validation/test_ice_water.cpp
   validation/test_solid_scenes.cpp
 )
 
