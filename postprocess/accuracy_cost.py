@@ -326,8 +326,48 @@ class DamBreak:
         return 100.0 * worst
 
 
+class Gallium:
+    """configs/gallium_melting.yaml (Gau & Viskanta 1986) at n particles across the cavity's width,
+    to tau = 0.07: the melted fraction against the 2D simulation of Blais & Ilinca (2018)."""
+    name, label = "gallium", "gallium melting (Gau & Viskanta), tau <= 0.07"
+    config = "gallium_melting.yaml"
+    resolutions = [14, 21, 28]  # particles across W; H = 5/7 W
+    kernels = ["rk1"]  # the scene's: the flow turning at floor and lid needs the corrected gradient
+    metric = "worst melted-fraction error vs Blais & Ilinca for 0.005 <= tau <= 0.07 (%)"
+    options = ["no_shifting"]
+    target = 10.0  # %, issue 19
+    ste = 381.5 * 8.22 / 80160.0
+
+    def scene(self, n, kernel, opts):
+        sc = load("gallium_melting.yaml")
+        s, H = 1.0 / n, 5.0 / 7.0
+        w = 3 * s
+        sc["domain"]["lo"] = [-w - 0.5 * s, -w - 0.5 * s]
+        sc["domain"]["hi"] = [1 + w + 0.5 * s, H + w + 0.5 * s]
+        shapes = [(0, 0, 1, H), (-w, -w, 0, H + w), (1, -w, 1 + w, H + w), (0, -w, 1, 0), (0, H, 1, H + w)]
+        for b, (x0, y0, x1, y1) in zip(sc["bodies"], shapes):
+            b["shape"] = {"type": "box", "lo": [x0, y0], "hi": [x1, y1]}
+            b["lattice"]["spacing"] = s
+        set_kernel(sc, kernel, s)
+        sc["time"]["end_time"] = 0.07 / self.ste
+        sc["output"] = {"every_time": sc["time"]["end_time"], "thermo_every": 20}
+        apply_options(sc, opts, 0.0)
+        return sc
+
+    def error(self, out, n):
+        data = os.path.join(ROOT, "..", "shared", "data", "gallium_melting.csv")
+        ref = [(float(r[1]), float(r[2])) for r in csv.reader(line for line in open(data) if not line.startswith("#"))
+               if r and r[0] == "melt_fraction_blais_ilinca_2018"]
+        th = thermo(out)
+        first = frames(out)[0][2]
+        share = float(np.mean(first["material"] == 0))  # every particle has the same mass
+        melted = th["liquid_mass"] / (share * th["mass"][0])
+        tau = self.ste * th["time"]
+        return 100.0 * max(abs(np.interp(t, tau, melted) / v - 1.0) for t, v in ref if 0.005 <= t <= 0.07)
+
+
 SPACING_LADDERS = ("stefan", "surface_flux")  # ladders given as spacings, reported as 1 / spacing
-PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak()]
+PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium()]
 
 
 def study(args):
@@ -377,11 +417,13 @@ def study(args):
 
 
 def effect_costs(args):
-    """Stage timers of the melt scene, the fluid-only dam break, a radiating melt and the cavity."""
+    """Stage timers of the melt scene, the fluid-only dam break, a radiating melt, the cavity and an
+    anchored solid melting with a temperature-dependent viscosity."""
     out = {}
     for name, sets in (("melt.yaml", ["time.steps=3000"]), ("dam_break.yaml", ["time.steps=1500"]),
                        ("stability/radiating_splash.yaml", ["time.steps=1500"]),
-                       ("cavity_convection.yaml", ["time.end_time=0.03"])):
+                       ("cavity_convection.yaml", ["time.end_time=0.03"]),
+                       ("stability/melting_wall.yaml", ["time.steps=3000"])):
         d = os.path.join(args.out, "costs", name.split(".")[0])
         cmd = [args.rheo, "run", os.path.join(ROOT, "configs", name), "-o", d, "--force", "-q", "--no-progress",
                "--threads", str(args.threads)]
@@ -550,7 +592,9 @@ def report(args, csv_path, costs, builds=None):
                   "contact, surface detection, shifting), of `configs/dam_break.yaml` (1500 steps, fluid only), of "
                   "`configs/stability/radiating_splash.yaml` (1500 steps: fluid, conduction, heat through the free "
                   "surface) and of `configs/cavity_convection.yaml` (to t = 0.03: fluid with RK1 and shifting, "
-                  "conduction, buoyancy), in microseconds per particle-step. A stage that "
+                  "conduction, buoyancy) and of `configs/stability/melting_wall.yaml` (3000 steps: an anchored solid "
+                  "melting into a buoyant melt whose viscosity is Arrhenius with a mushy zone, conduction with the "
+                  "held walls mirrored), in microseconds per particle-step. A stage that "
                   "is not in a scene does not appear in its table: it is not run, and its fields are not allocated "
                   "(`Engine.SceneWithoutEffectsDriftsAndAllocatesNothingElse`, and the no-thermal-fields test).\n")
         names = []
@@ -594,7 +638,7 @@ def main():
     ap.add_argument("--docs-dir", default=os.path.join(ROOT, "docs"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="two resolutions per ladder (a smoke test)")
-    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break)")
+    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break gallium)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from OUT/study.csv")
     ap.add_argument("--keep", action="store_true", help="keep the runs' frames")
     args = ap.parse_args()

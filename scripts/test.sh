@@ -14,4 +14,4 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
 "$here/scripts/setup_mpi.sh"
 cmake -S "$here" -B "$here/build" -DRHEO_MPI_RHEO="$here/build-mpi/rheo" >/dev/null
-ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|stability_long|benchmark|scenes_long|kill_long|fuzz_long' "$@"
+ctest --test-dir "$here/build" --output-on-failure -j1 -LE 'validation_open|validation_long|stability_long|benchmark|scenes_long|kill_long|fuzz_long' "$@"

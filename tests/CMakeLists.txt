@@ -37,6 +37,11 @@ rheo_test_executable(validation_tests validation 900
   validation/test_solid_scenes.cpp
 )
 
+# Long forms of the validation (`ctest -L validation_long`, about an hour on 2 cores): the cavity
+# at Ra = 1e5 on a ladder of three resolutions and at Ra = 1e6, gallium melting at 42 across.
+rheo_test_executable(long_validation_tests validation_long 7200 validation/test_buoyancy.cpp validation/test_gallium.cpp)
+target_compile_definitions(long_validation_tests PRIVATE RHEO_VALIDATION_LONG=1)
+
 # Validation checks that do not pass yet, kept visible but out of the default run:
 # `ctest -L validation_open`.
 rheo_test_executable(open_validation_tests validation_open 900 validation/test_dam_break_front.cpp)

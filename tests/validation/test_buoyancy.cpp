@@ -10,6 +10,7 @@
 // reduced pressure of the Boussinesq equations).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -46,6 +47,7 @@ effects:
 time: {dt: 1.0, adaptive: true, end_time: 1.0}
 )";
 
+#if !RHEO_VALIDATION_LONG
 TEST(BuoyancyValidation, VerticalSlotFollowsTheCubicProfile) {
   auto sim = test::run(load_scene_text(kSlot, "slot.yaml"));
   const Particles& p = sim->state().p;
@@ -72,6 +74,8 @@ TEST(BuoyancyValidation, VerticalSlotFollowsTheCubicProfile) {
   EXPECT_LT(t_err, 0.01);
 }
 
+#endif
+
 // configs/cavity_convection.yaml at n particles across (the walls three rows thick at spacing
 // 1/n), at Ra: the time averages over the second half of the run (steady from about 0.4 of it) of
 //   Nu = 1 + sum_fluid V u_x T (alpha = Delta T = L = 1),
@@ -80,11 +84,12 @@ struct CavityResult {
   double nu = 0.0, u_max = 0.0, v_max = 0.0;
 };
 
-CavityResult cavity(int n, double ra = 1e3) {
+CavityResult cavity(int n, double ra = 1e3, double t_end = 0.0) {
   const double dx = 1.0 / n, w = 3.0 * dx;
-  // Ra = g / 0.71; sound speed 10 sqrt(g L); to t = 1 (Ra = 1e3) or 0.5 (faster flow), averaged
-  // over the second half.
-  const double g = 0.71 * ra, c = 10.0 * std::sqrt(g), t_end = ra > 1e3 ? 0.5 : 1.0;
+  // Ra = g / 0.71; sound speed 10 sqrt(g L); to t = 1 (Ra = 1e3) or 0.5 (faster flow) unless
+  // given, averaged over the second half.
+  const double g = 0.71 * ra, c = 10.0 * std::sqrt(g);
+  if (t_end <= 0.0) t_end = ra > 1e3 ? 0.5 : 1.0;
   auto num = [](double v) { return std::to_string(v); };
   auto box = [&](double x0, double y0, double x1, double y1) {
     return "{type: box, lo: [" + num(x0) + ", " + num(y0) + "], hi: [" + num(x1) + ", " + num(y1) + "]}";
@@ -123,13 +128,47 @@ CavityResult cavity(int n, double ra = 1e3) {
   return {sum.nu / samples, sum.u_max / samples, sum.v_max / samples};
 }
 
+void report(const char* ra, int n, const CavityResult& r, double nu_ref, double u_ref, double v_ref) {
+  std::printf("cavity Ra = %s, %d across: Nu %.4f (%+.2f %%), u_max %.3f (%+.2f %%), v_max %.3f (%+.2f %%)\n", ra, n,
+              r.nu, 100 * (r.nu / nu_ref - 1), r.u_max, 100 * (r.u_max / u_ref - 1), r.v_max,
+              100 * (r.v_max / v_ref - 1));
+}
+
+#if RHEO_VALIDATION_LONG
+// Long form (label validation_long): a ladder of three resolutions at Ra = 1e5, to t = 0.2
+// (steady from about 0.1), and Ra = 1e6 at 80 across to t = 0.1. The finest is within 2 % (Nu)
+// and 3 % (u_max, v_max); along the ladder the largest of the three errors falls.
+TEST(BuoyancyValidation, CavityAtRa1e5ConvergesToDeVahlDavis) {
+  const double nu_ref = 4.519, u_ref = 34.73, v_ref = 68.59;
+  double previous = 1.0;
+  for (int n : {30, 45, 60}) {
+    const CavityResult r = cavity(n, 1e5, 0.2);
+    report("1e5", n, r, nu_ref, u_ref, v_ref);
+    const double worst = std::max({std::abs(r.nu / nu_ref - 1) / 2, std::abs(r.u_max / u_ref - 1) / 3,
+                                   std::abs(r.v_max / v_ref - 1) / 3});  // in units of the tolerances (%)
+    EXPECT_LT(worst, previous) << n << " across";
+    previous = worst;
+    if (n == 60) {
+      EXPECT_NEAR(r.nu / nu_ref, 1.0, 0.02);
+      EXPECT_NEAR(r.u_max / u_ref, 1.0, 0.03);
+      EXPECT_NEAR(r.v_max / v_ref, 1.0, 0.03);
+    }
+  }
+}
+
+TEST(BuoyancyValidation, CavityAtRa1e6MatchesDeVahlDavis) {
+  const double nu_ref = 8.800, u_ref = 64.63, v_ref = 219.36;
+  const CavityResult r = cavity(80, 1e6, 0.1);
+  report("1e6", 80, r, nu_ref, u_ref, v_ref);
+  EXPECT_NEAR(r.nu / nu_ref, 1.0, 0.02);
+  EXPECT_NEAR(r.u_max / u_ref, 1.0, 0.03);
+  EXPECT_NEAR(r.v_max / v_ref, 1.0, 0.03);
+}
+#else
 TEST(BuoyancyValidation, CavityAtRa1e3MatchesDeVahlDavis) {
   const double nu_ref = 1.118, u_ref = 3.649, v_ref = 3.697;  // ../shared/data/natural_convection_cavity.csv
   const CavityResult coarse = cavity(20), fine = cavity(40);
-  for (const auto& [n, r] : {std::pair<int, CavityResult>{20, coarse}, {40, fine}})
-    std::printf("cavity Ra = 1e3, %d across: Nu %.4f (%+.2f %%), u_max %.3f (%+.2f %%), v_max %.3f (%+.2f %%)\n", n,
-                r.nu, 100 * (r.nu / nu_ref - 1), r.u_max, 100 * (r.u_max / u_ref - 1), r.v_max,
-                100 * (r.v_max / v_ref - 1));
+  for (const auto& [n, r] : {std::pair<int, CavityResult>{20, coarse}, {40, fine}}) report("1e3", n, r, nu_ref, u_ref, v_ref);
   EXPECT_NEAR(fine.nu / nu_ref, 1.0, 0.02);
   EXPECT_NEAR(fine.u_max / u_ref, 1.0, 0.03);
   EXPECT_NEAR(fine.v_max / v_ref, 1.0, 0.03);
@@ -143,12 +182,13 @@ TEST(BuoyancyValidation, CavityAtRa1e3MatchesDeVahlDavis) {
 TEST(BuoyancyValidation, CavityAtRa1e4MatchesDeVahlDavis) {
   const double nu_ref = 2.243, u_ref = 16.178, v_ref = 19.617;
   const CavityResult r = cavity(40, 1e4);
-  std::printf("cavity Ra = 1e4, 40 across: Nu %.4f (%+.2f %%), u_max %.3f (%+.2f %%), v_max %.3f (%+.2f %%)\n", r.nu,
-              100 * (r.nu / nu_ref - 1), r.u_max, 100 * (r.u_max / u_ref - 1), r.v_max, 100 * (r.v_max / v_ref - 1));
+  report("1e4", 40, r, nu_ref, u_ref, v_ref);
   EXPECT_NEAR(r.nu / nu_ref, 1.0, 0.02);
   EXPECT_NEAR(r.u_max / u_ref, 1.0, 0.03);
   EXPECT_NEAR(r.v_max / v_ref, 1.0, 0.03);
 }
+
+#endif
 
 }  // namespace
 }  // namespace rheo

@@ -163,7 +163,12 @@ void check(const GalliumRun& r, int n) {
   EXPECT_GT(centre, bottom);
 }
 
+#if RHEO_VALIDATION_LONG
+// Long form (label validation_long): configs/gallium_melting.yaml as written, 42 across.
+TEST(GalliumValidation, MeltedFractionAndFrontAt42Across) { check(gallium(42, 0.07), 42); }
+#else
 TEST(GalliumValidation, MeltedFractionAndFrontAt28Across) { check(gallium(28, 0.07), 28); }
+#endif
 
 }  // namespace
 }  // namespace rheo
