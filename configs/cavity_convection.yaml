@@ -12,11 +12,11 @@
 # Velocities come out in units of alpha / L; the Nusselt number averaged over the cavity (= the
 # hot wall's at steady state): Nu = 1 + sum_fluid V u_x T / (alpha Delta T L).
 # Benchmark at Ra = 1e3: Nu = 1.118, u_max = 3.649 (vertical centreline), v_max = 3.697
-# (horizontal). Measured (steady, averaged over t = 0.5-1.0): 20 across Nu 1.125, u_max 3.575,
-# v_max 3.631; 40 across 1.1215, 3.632, 3.689 (tests/validation/test_buoyancy.cpp). Ra = 1e4
-# (2.243, 16.178, 19.617), 40 across to t = 0.5: 2.229, 15.79, 19.20. Ra = 1e5 (4.519, 34.73,
-# 68.59; g = 71000, sound_speed 2665), 60 across to t = 0.2, averaged over t >= 0.12: 4.542,
-# 34.25, 67.55 (one run, 5 minutes here).
+# (horizontal). Measured (steady, averaged over t = 0.5-1.0): 20 across Nu 1.1210, u_max 3.579,
+# v_max 3.614; 40 across 1.1192, 3.626, 3.677 (tests/validation/test_buoyancy.cpp). Ra = 1e4
+# (2.243, 16.178, 19.617), 40 across to t = 0.5: 2.218, 15.72, 19.18. Ra = 1e5 (4.519, 34.73,
+# 68.59; g = 71000, sound_speed 2665) and Ra = 1e6 (8.800, 64.63, 219.36; g = 710000, sound_speed
+# 8426): label validation_long, figures in the README.
 title: Natural convection in a square cavity, Ra = 1e3, Pr = 0.71 (reduced units)
 dimension: 2
 domain:

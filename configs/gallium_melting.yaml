@@ -14,13 +14,15 @@
 # (x < 0) and the cold wall (x > 1) are held at their temperatures on their faces (`held:
 # mirrored`); floor and lid conduct nothing. RK1 with shifting as in cavity_convection.yaml.
 # Sound speed 2000: the thin melt layer of the first moments (one to three particles wide) flows
-# at up to about 150; at 1000 it compresses by several per cent and the run fails. The
-# artificial viscosity (reconstructed, 0.05) is what keeps that layer stable: without it the run
-# fails at t = 0.005-0.09 at 28 across, whatever the sound speed (1000 to 2500, measured).
+# at up to about 150; at 1000 with the artificial viscosity the run fails at t = 0.28 (Mach 0.2 in
+# that layer). The artificial viscosity (reconstructed, 0.05) is what keeps the layer stable:
+# without it the run failed at t = 0.078 (sound speed 1000) and t = 0.092 (2500), 28 across.
 # Measured melted fraction (liquid_mass / (5/7)) against the 2D simulation of Blais & Ilinca
-# (2018) for 0.005 <= tau <= 0.07: within 5.3 % at 28 across, and at 42 across (this file) within
-# ... (tests/validation/test_gallium.cpp; postprocess/gallium.py plots the fronts against the
-# experiment). 42 across: 1260 gallium particles, about 6 minutes on 2 cores.
+# (2018) for 0.005 <= tau <= 0.07: within 6.3 % at 28 across and 2.4 % at 42 across (this file)
+# (tests/validation/test_gallium.cpp, the 42 in label validation_long); fronts at the top,
+# centre and bottom over tau = 0.04-0.07 at 28 across 0.49, 0.39, 0.23 W, experiment 0.61, 0.45,
+# 0.25 (postprocess/gallium.py plots them). 42 across: 1260 gallium particles, 628 000 steps,
+# about 7 minutes on 2 cores.
 title: Gallium melting in a cavity heated from the side (Gau & Viskanta 1986), reduced units
 dimension: 2
 domain:

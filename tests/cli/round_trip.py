@@ -31,7 +31,7 @@ except ImportError:
     sys.exit(77)
 
 # Scenes whose steps cost most are cut shorter (3D, or tens of thousands of particles).
-SHORT_STEPS = {"dam_break_3d.yaml": 60, "pysph_dam_break.yaml": 60}
+SHORT_STEPS = {"dam_break_3d.yaml": 60, "pysph_dam_break.yaml": 60, "melt_3d.yaml": 20}
 failures = []
 
 

@@ -6,7 +6,8 @@
 # body force (poiseuille), heat, phase change, bonds and contact (melt, ice_cubes), and 3D
 # (dam_break_3d), particles melting while bonded (melt_bar, heated 10 times faster than the
 # scene's rate), and heat through free surfaces (cooling_rod; radiating_splash: a splashing melt
-# radiating, with surface detection), and buoyancy (rayleigh_benard); 3 ranks split a domain unevenly, and one case per scene places the bricks anew
+# radiating, with surface detection), buoyancy (rayleigh_benard), and an anchored solid melting
+# with an Arrhenius viscosity and a mushy zone (melting_wall); 3 ranks split a domain unevenly, and one case per scene places the bricks anew
 # at every neighbour build (numerics.rebalance_tolerance = 0).
 # Usage: same_as_serial.sh SERIAL_RHEO MPI_RHEO CONFIGS WORKDIR [SCENE:STEPS[:KEY=VALUE] ...]
 set -uo pipefail
@@ -18,7 +19,7 @@ mpirun=(mpirun --oversubscribe --allow-run-as-root --bind-to none)
 cases=("$@")
 [ ${#cases[@]} -gt 0 ] || cases=(dam_break:300 taylor_green:200 poiseuille:200 melt:200 ice_cubes:200 dam_break_3d:60
                                   melt_bar:300:effects.heating.rate=0.2 cooling_rod:300 stability/radiating_splash:300
-                                  stability/rayleigh_benard:300)
+                                  stability/rayleigh_benard:300 stability/melting_wall:1500)
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 for c in "${cases[@]}"; do
   IFS=: read -r scene steps set <<< "$c"
