@@ -165,28 +165,31 @@ TEST(BuoyancyValidation, CavityAtRa1e6MatchesDeVahlDavis) {
   EXPECT_NEAR(r.v_max / v_ref, 1.0, 0.03);
 }
 #else
+// A ladder of three resolutions at Ra: the finest within 2 % (Nu) and 3 % (u_max, v_max), and
+// its largest error (in units of those tolerances) below the coarsest's.
+void ladder(const char* ra_text, double ra, double nu_ref, double u_ref, double v_ref) {
+  auto worst = [&](const CavityResult& r) {
+    return std::max({std::abs(r.nu / nu_ref - 1) / 0.02, std::abs(r.u_max / u_ref - 1) / 0.03,
+                     std::abs(r.v_max / v_ref - 1) / 0.03});
+  };
+  std::vector<double> errors;
+  CavityResult finest;
+  for (int n : {20, 30, 40}) {
+    finest = cavity(n, ra);
+    report(ra_text, n, finest, nu_ref, u_ref, v_ref);
+    errors.push_back(worst(finest));
+  }
+  EXPECT_NEAR(finest.nu / nu_ref, 1.0, 0.02);
+  EXPECT_NEAR(finest.u_max / u_ref, 1.0, 0.03);
+  EXPECT_NEAR(finest.v_max / v_ref, 1.0, 0.03);
+  EXPECT_LT(errors.back(), errors.front()) << "the finest run must be the closer one";
+}
+
 TEST(BuoyancyValidation, CavityAtRa1e3MatchesDeVahlDavis) {
-  const double nu_ref = 1.118, u_ref = 3.649, v_ref = 3.697;  // ../shared/data/natural_convection_cavity.csv
-  const CavityResult coarse = cavity(20), fine = cavity(40);
-  for (const auto& [n, r] : {std::pair<int, CavityResult>{20, coarse}, {40, fine}}) report("1e3", n, r, nu_ref, u_ref, v_ref);
-  EXPECT_NEAR(fine.nu / nu_ref, 1.0, 0.02);
-  EXPECT_NEAR(fine.u_max / u_ref, 1.0, 0.03);
-  EXPECT_NEAR(fine.v_max / v_ref, 1.0, 0.03);
-  // The finer run is the closer one.
-  EXPECT_LT(std::abs(fine.nu - nu_ref), std::abs(coarse.nu - nu_ref));
-  EXPECT_LT(std::abs(fine.u_max - u_ref), std::abs(coarse.u_max - u_ref));
-  EXPECT_LT(std::abs(fine.v_max - v_ref), std::abs(coarse.v_max - v_ref));
+  ladder("1e3", 1e3, 1.118, 3.649, 3.697);  // ../shared/data/natural_convection_cavity.csv
 }
 
-
-TEST(BuoyancyValidation, CavityAtRa1e4MatchesDeVahlDavis) {
-  const double nu_ref = 2.243, u_ref = 16.178, v_ref = 19.617;
-  const CavityResult r = cavity(40, 1e4);
-  report("1e4", 40, r, nu_ref, u_ref, v_ref);
-  EXPECT_NEAR(r.nu / nu_ref, 1.0, 0.02);
-  EXPECT_NEAR(r.u_max / u_ref, 1.0, 0.03);
-  EXPECT_NEAR(r.v_max / v_ref, 1.0, 0.03);
-}
+TEST(BuoyancyValidation, CavityAtRa1e4MatchesDeVahlDavis) { ladder("1e4", 1e4, 2.243, 16.178, 19.617); }
 
 #endif
 
