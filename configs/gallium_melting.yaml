@@ -18,9 +18,9 @@
 # that layer). The artificial viscosity (reconstructed, 0.05) is what keeps the layer stable:
 # without it the run failed at t = 0.078 (sound speed 1000) and t = 0.092 (2500), 28 across.
 # Measured melted fraction (liquid_mass / (5/7)) against the 2D simulation of Blais & Ilinca
-# (2018) for 0.005 <= tau <= 0.07: within 6.3 % at 28 across and 2.4 % at 42 across (this file)
+# (2018) for 0.005 <= tau <= 0.07: within 6.3 % at 28 across and 2.3 % at 42 across (this file)
 # (tests/validation/test_gallium.cpp, the 42 in label validation_long); fronts at the top,
-# centre and bottom over tau = 0.04-0.07 at 28 across 0.49, 0.39, 0.23 W, experiment 0.61, 0.45,
+# centre and bottom over tau = 0.04-0.07 at 42 across 0.51, 0.42, 0.23 W, experiment 0.61, 0.45,
 # 0.25 (postprocess/gallium.py plots them). 42 across: 1260 gallium particles, 628 000 steps,
 # about 7 minutes on 2 cores.
 title: Gallium melting in a cavity heated from the side (Gau & Viskanta 1986), reduced units

@@ -7,7 +7,8 @@ within half a spacing of z = Z (--slice-z), seen along z.
   /usr/bin/python3 postprocess/plot_frame.py OUTDIR [OUTDIR ...] [--time T] [--field NAME]
         [--titles "a|b"] [--vmin X --vmax Y] [--arrows N] [--slice-z Z] -o FILE.png
 
-Reads OUTDIR/particles.pvd and the frame nearest to --time (default the last)."""
+Reads OUTDIR/particles.pvd and the frame nearest to --time (default the last; "T1|T2" gives each
+run its own, and the same OUTDIR twice shows two moments of one run)."""
 import argparse
 import os
 import sys
@@ -26,7 +27,8 @@ def fail(msg):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("outdirs", nargs="+")
-    ap.add_argument("--time", type=float, help="frame nearest to this time (default: the last)")
+    ap.add_argument("--time", help="frame nearest to this time (default: the last); one per run, separated by |, "
+                                   "or one for all")
     ap.add_argument("--field", default="temperature")
     ap.add_argument("--titles", help="panel titles separated by |")
     ap.add_argument("--vmin", type=float)
@@ -36,15 +38,23 @@ def main():
     ap.add_argument("-o", "--output", required=True)
     a = ap.parse_args()
     titles = a.titles.split("|") if a.titles else [os.path.basename(d.rstrip("/")) for d in a.outdirs]
+    try:
+        times = [None if a.time is None else float(v) for v in (a.time or "").split("|")] if a.time else [None]
+    except ValueError:
+        fail("--time expects numbers separated by |, got %r" % a.time)
+    if len(times) == 1:
+        times = times * len(a.outdirs)
+    if len(times) != len(a.outdirs):
+        fail("--time gives %d times for %d runs" % (len(times), len(a.outdirs)))
     if len(titles) != len(a.outdirs):
         fail("--titles gives %d titles for %d runs" % (len(titles), len(a.outdirs)))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, len(a.outdirs), figsize=(4.6 * len(a.outdirs), 4.4), squeeze=False)
-    for ax, outdir, title in zip(axes[0], a.outdirs, titles):
+    for ax, outdir, title, when in zip(axes[0], a.outdirs, titles, times):
         frames = melt_front.read_pvd(outdir)
-        t, path = frames[-1] if a.time is None else min(frames, key=lambda f: abs(f[0] - a.time))
+        t, path = frames[-1] if when is None else min(frames, key=lambda f: abs(f[0] - when))
         f = melt_front.read_frame(path)
         if a.field not in f:
             fail("%s has no field %s (it has: %s)" % (path, a.field, ", ".join(k for k in f if k != "points")))
