@@ -2,9 +2,9 @@
 # 3.98 C (the 3D form of ice_in_water.yaml, whose header gives the units and the density law).
 # The tank is 1.2 on a side (42 particles across, three wall layers held at 10 C), the ice a
 # 12-particle cube (0.34 on a side) at 0 C, anchored at the centre; 110 592 particles. The cold
-# melt water sinks from the block and spreads over the floor while the bath turns over.
-# 7054 steps, 1541 s wall on 2 cores (shared with another run for most of it); 97 % of the ice
-# melted by t = 2.5. A slice through the centre (the particle layer at z = 20.5 spacings):
+# melt water sinks from the block.
+# 7054 steps, 1541 s wall on 2 cores (shared with another run for most of it); 95 % of the ice
+# (1648 of 1728 particles) melted by t = 2.5. A slice through the centre (the particle layer at z = 20.5 spacings):
 #   /usr/bin/python3 postprocess/plot_frame.py OUTDIR --slice-z 0.586 --vmin 0 --vmax 10 -o FILE.png
 title: An ice block melting in a 10 C water bath, 3D (reduced units, temperatures in Celsius)
 dimension: 3

@@ -423,7 +423,7 @@ def effect_costs(args):
     for name, sets in (("melt.yaml", ["time.steps=3000"]), ("dam_break.yaml", ["time.steps=1500"]),
                        ("stability/radiating_splash.yaml", ["time.steps=1500"]),
                        ("cavity_convection.yaml", ["time.end_time=0.03"]),
-                       ("stability/melting_wall.yaml", ["time.steps=3000"]), ("melt_3d.yaml", ["time.steps=300"])):
+                       ("stability/melting_wall.yaml", ["time.steps=3000"]), ("melt_3d.yaml", ["time.end_time=0.1"])):
         d = os.path.join(args.out, "costs", name.split(".")[0])
         cmd = [args.rheo, "run", os.path.join(ROOT, "configs", name), "-o", d, "--force", "-q", "--no-progress",
                "--threads", str(args.threads)]
@@ -594,7 +594,7 @@ def report(args, csv_path, costs, builds=None):
                   "surface) and of `configs/cavity_convection.yaml` (to t = 0.03: fluid with RK1 and shifting, "
                   "conduction, buoyancy) and of `configs/stability/melting_wall.yaml` (3000 steps: an anchored solid "
                   "melting into a buoyant melt whose viscosity is Arrhenius with a mushy zone, conduction with the "
-                  "held walls mirrored) and of `configs/melt_3d.yaml` (300 steps: the same physics as "
+                  "held walls mirrored) and of `configs/melt_3d.yaml` (to t = 0.1, about 280 steps: the same physics as "
                   "`ice_in_water.yaml` in 3D, 110 592 particles), in microseconds per particle-step. A stage that "
                   "is not in a scene does not appear in its table: it is not run, and its fields are not allocated "
                   "(`Engine.SceneWithoutEffectsDriftsAndAllocatesNothingElse`, and the no-thermal-fields test).\n")
