@@ -1,5 +1,5 @@
 # Melting of gallium in a cavity heated from the side (Gau & Viskanta 1986;
-# ../shared/data/gallium_melting.csv gives the geometry, the properties and the data).
+# tests/validation/data/gallium_melting.csv gives the geometry, the properties and the data).
 # Reduced units: length W = 88.9 mm (the cavity's width; its height H = 63.5 mm = 5/7 W), time
 # W^2 / alpha (so the Fourier number Fo = t), temperature (T - T_m) / (T_hot - T_m) with
 # T_m = 29.78 C and T_hot = 38 C: the hot wall is at 1, the cold wall and the initial solid at

@@ -355,7 +355,7 @@ class Gallium:
         return sc
 
     def error(self, out, n):
-        data = os.path.join(ROOT, "..", "shared", "data", "gallium_melting.csv")
+        data = os.path.join(ROOT, "tests", "validation", "data", "gallium_melting.csv")
         ref = [(float(r[1]), float(r[2])) for r in csv.reader(line for line in open(data) if not line.startswith("#"))
                if r and r[0] == "melt_fraction_blais_ilinca_2018"]
         th = thermo(out)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Gallium melting (configs/gallium_melting.yaml) against Gau & Viskanta's experiment and Blais &
-Ilinca's 2D simulation (../shared/data/gallium_melting.csv).
+Ilinca's 2D simulation (tests/validation/data/gallium_melting.csv, with its sources).
 
 Reads a run folder: `scene.resolved.yaml` (the melting material, the gallium body's box and
 lattice spacing, the hot wall's temperature), `thermo.csv` (liquid_mass, mass) and the frames of
@@ -22,7 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import melt_front  # noqa: E402  (read_pvd, read_frame, read_scene)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_DATA = os.path.join(HERE, "..", "..", "shared", "data", "gallium_melting.csv")
+DEFAULT_DATA = os.path.join(HERE, "..", "tests", "validation", "data", "gallium_melting.csv")
 
 
 def fail(msg):

@@ -1,6 +1,7 @@
 // Melting of gallium heated from the side (Gau & Viskanta 1986; configs/gallium_melting.yaml):
 // the melted fraction against the 2D simulation of Blais & Ilinca (2018) and the shape of the
-// front, from ../shared/data/gallium_melting.csv. Conduction alone melts 0.37 of the cavity by
+// front, from tests/validation/data/gallium_melting.csv (a copy of the project's reference file,
+// with its sources). Conduction alone melts 0.37 of the cavity by
 // tau = 0.07 (the one-phase Stefan front 2 lambda sqrt(Fo), lambda = 0.139 at Ste = 0.039,
 // Fo = 1.79), against 0.49 with the convection: the buoyant melt carries the heat to the top,
 // where the front runs ahead (in the experiment 0.73 W at the top and 0.27 W at the bottom at
@@ -29,7 +30,7 @@ struct Series {
 
 // One series of the reference file (series,tau,value rows after the # comments).
 Series reference(const std::string& name) {
-  std::ifstream in(std::string(RHEO_SOURCE_DIR) + "/../shared/data/gallium_melting.csv");
+  std::ifstream in(std::string(RHEO_SOURCE_DIR) + "/tests/validation/data/gallium_melting.csv");
   Series s;
   std::string line;
   while (std::getline(in, line)) {
