@@ -254,17 +254,19 @@ time: {dt: 0.001, steps: 1}
   EXPECT_NEAR(water.density_ratio(0.0), water.density_ratio(7.96), 1e-15);
 }
 
+// The scene is refused with a message containing `want`.
+void refused(const std::string& text, const std::string& want) {
+  try {
+    load_scene_text(text, "scene.yaml");
+    ADD_FAILURE() << "accepted: " << want;
+  } catch (const SceneError& e) {
+    bool found = false;
+    for (const auto& m : e.messages) found = found || m.find(want) != std::string::npos;
+    EXPECT_TRUE(found) << e.messages[0];
+  }
+}
+
 TEST(Thermal, BuoyancyRules) {
-  auto refused = [](const std::string& text, const std::string& want) {
-    try {
-      load_scene_text(text, "b.yaml");
-      ADD_FAILURE() << "accepted: " << want;
-    } catch (const SceneError& e) {
-      bool found = false;
-      for (const auto& m : e.messages) found = found || m.find(want) != std::string::npos;
-      EXPECT_TRUE(found) << e.messages[0];
-    }
-  };
   const std::string ok = R"(dimension: 2
 domain: {lo: [0, 0], hi: [12, 12], boundary: [periodic, periodic]}
 kernel: {type: quintic, support_radius: 3.0}
@@ -339,16 +341,6 @@ TEST(Thermal, AnchoredSolidsAreFreedWhenTheyMeltAndCatchWhatFreezesOnThem) {
 }
 
 TEST(Thermal, AnchoredBodyRules) {
-  auto refused = [](const std::string& text, const std::string& want) {
-    try {
-      load_scene_text(text, "a.yaml");
-      ADD_FAILURE() << "accepted: " << want;
-    } catch (const SceneError& e) {
-      bool found = false;
-      for (const auto& m : e.messages) found = found || m.find(want) != std::string::npos;
-      EXPECT_TRUE(found) << e.messages[0];
-    }
-  };
   const std::string ok = R"(dimension: 2
 domain: {lo: [0, 0], hi: [12, 12], boundary: [periodic, periodic]}
 kernel: {type: quintic, support_radius: 3.0}
@@ -413,16 +405,6 @@ time: {dt: 0.001, steps: 2}
 }
 
 TEST(Thermal, ViscosityLawRules) {
-  auto refused = [](const std::string& text, const std::string& want) {
-    try {
-      load_scene_text(text, "v.yaml");
-      ADD_FAILURE() << "accepted: " << want;
-    } catch (const SceneError& e) {
-      bool found = false;
-      for (const auto& m : e.messages) found = found || m.find(want) != std::string::npos;
-      EXPECT_TRUE(found) << e.messages[0];
-    }
-  };
   const std::string ok = R"(dimension: 2
 domain: {lo: [0, 0], hi: [12, 12], boundary: [periodic, periodic]}
 kernel: {type: quintic, support_radius: 3.0}

@@ -104,6 +104,7 @@ CavityResult cavity(int n, double ra = 1e3, double t_end = 0.0) {
   sets.push_back("effects.gravity.acceleration=[0, " + num(-g) + "]");
   sets.push_back("effects.body_force.acceleration=[0, " + num(g) + "]");
   sets.push_back("time.end_time=" + num(t_end));
+  if (ra > 1e5) sets.push_back("time.dt_min=1e-9");  // Ra = 1e6 at 80 across: dt = 3.7e-7 by the CFL bound
   const Scene sc = load_scene(test::config("cavity_convection.yaml"), sets);
   CavityResult sum;
   int samples = 0;
