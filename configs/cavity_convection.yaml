@@ -16,7 +16,8 @@
 # v_max 3.614; 40 across 1.1192, 3.626, 3.677 (tests/validation/test_buoyancy.cpp). Ra = 1e4
 # (2.243, 16.178, 19.617), 40 across to t = 0.5: 2.218, 15.72, 19.18. Ra = 1e5 (4.519, 34.73,
 # 68.59; g = 71000, sound_speed 2665) and Ra = 1e6 (8.800, 64.63, 219.36; g = 710000, sound_speed
-# 8426): label validation_long, figures in the README.
+# 8426; 80 across is 8-10 % short, not yet within the tolerances): label validation_long,
+# figures in the README.
 title: Natural convection in a square cavity, Ra = 1e3, Pr = 0.71 (reduced units)
 dimension: 2
 domain:

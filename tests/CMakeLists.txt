@@ -37,8 +37,9 @@ rheo_test_executable(validation_tests validation 900
   validation/test_solid_scenes.cpp
 )
 
-# Long forms of the validation (`ctest -L validation_long`, about an hour on 2 cores): the cavity
-# at Ra = 1e5 on a ladder of three resolutions and at Ra = 1e6, gallium melting at 42 across.
+# Long forms of the validation (`ctest -L validation_long`, about 45 minutes on 2 cores): the
+# cavity at Ra = 1e5 on a ladder of three resolutions and at Ra = 1e6, gallium melting at 42
+# across. The Ra = 1e6 case does not pass yet (80 across: Nu -8 %, u_max -10 %, v_max -8 %).
 rheo_test_executable(long_validation_tests validation_long 7200 validation/test_buoyancy.cpp validation/test_gallium.cpp)
 target_compile_definitions(long_validation_tests PRIVATE RHEO_VALIDATION_LONG=1)
 
