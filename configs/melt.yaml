@@ -1,90 +1,82 @@
-# The main scene (README quick start): three ice blocks dropped into a warm pool. The blocks
-# melt while the pool, standing on a floor held at T = -6, freezes from below into a bonded solid
-# crust. Same set-up as ice_cubes.yaml except the cold floor (hold_temperature) and a conductivity
-# of 0.03 so both fronts are visible within the run; 20000 steps, about 1.5 minutes on 2 cores.
-# Watch it in ParaView: colour by temperature, phase or liquid_fraction.
-title: Melting ice blocks in a pool that freezes on a cold floor (reduced units)
+# The main scene (README quick start): an ice block melting in a 10 C water bath whose floor, a
+# slab of ice held at -10 C, freezes the water above it. Temperatures in Celsius; the rest in
+# reduced units (bath 1.2 x 1.2, rho0 = c_v = 1, thermal diffusivity 0.01, kinematic viscosity
+# 0.02, latent heat 80 in units of c_v x 1 C, as water's 334 kJ/kg over 4.18 kJ/(kg K)): the
+# Stefan numbers are water's, 0.125 for the melting block (the bath 10 C above melting) and for
+# the freezing floor (10 C below).
+# Buoyancy with water's density maximum at 3.98 C (`expansion`: rho/rho0 = 1 - 8e-6 (T - 3.98)^2;
+# Boussinesq, only the body force sees it, and a body force takes the fluid's weight off): water
+# at 0 C is as light as water at about 8 C, so in this 10 C bath the block's melt water is the
+# densest water there. It sinks below the block in a narrow plume and spreads over the floor,
+# filling the bath from below with water at 0-4 C; the plume melts the block faster than
+# conduction alone (half of it by t = 3, against 40 %). Water at 0-4 C next to the crust is
+# lighter than the 4 C water above it, so it overturns there too, and the crust grows more
+# slowly than by conduction alone (118 against 152 particles at t = 3).
+# g = 1e4 makes the small density differences (1.6e-4 between 0 and 10 C) drive the flow on the
+# time scale of the melting: the Rayleigh number of the bath, g (Delta rho/rho0) L^3 / (nu alpha),
+# is about 1.4e4 (Prandtl number 2).
+# Compare with `--unset effects.buoyancy` (tests/validation/test_ice_water.cpp, MainScene...).
+# The block and the floor are `anchored` solids: held where they are while solid (the block as
+# if on a holder); water that freezes against them is anchored too, and the block is freed as it
+# melts. The bath's walls and lid are held at 10 C (a thermostat). About 40 s on 2 cores;
+# colour by `temperature` or `phase` in ParaView. The same bath without the cold floor, at 10 C
+# and at 2 C (where the melt water rises): configs/ice_in_water.yaml.
+title: Ice melting in a 10 C water bath over a freezing floor (reduced units)
 dimension: 2
 domain:
-  lo: [-24, -2]
-  hi: [24, 120]
-  boundary: [periodic, open]
+  lo: [-0.07, -0.07]
+  hi: [1.27, 1.27]
+  boundary: [open, open]
 kernel:
   type: quintic
-  support_radius: 3.0
+  support_radius: 0.06
 materials:
-  water:
-    density: 1.0
-    sound_speed: 1.0
-    eos: linear
-    viscosity: 0.05
-    specific_heat: 1.0
-    conductivity: 0.03
-    melt_temperature: 1.0
-    latent_heat: 1.0
-    bond: {stiffness: 1.0, critical_strain: 1.0, damping: 1.0, radius: 1.5}
-  floor:
-    density: 1.0
-    sound_speed: 1.0
-    eos: linear
-    specific_heat: 1.0
-    conductivity: 0.03
-    melt_temperature: 1.0
+  water: {density: 1.0, sound_speed: 20, viscosity: 0.02, specific_heat: 1.0, conductivity: 0.01,
+          melt_temperature: 0.0, latent_heat: 80.0, expansion: {beta2: 8.0e-6, T_ref: 3.98}}
+  tank: {density: 1.0, sound_speed: 20, specific_heat: 1.0, conductivity: 0.01}
 bodies:
-  - name: pool
+  - name: water
     material: water
-    shape: {type: box, lo: [-24, 1], hi: [24, 30]}
-    lattice: {type: square, spacing: 1.0}
-    temperature: 7.0
-    hydrostatic: true
+    shape: {type: box, lo: [0, 0.06], hi: [1.2, 1.2], exclude: [{type: box, lo: [0.5, 0.76], hi: [0.7, 0.96]}]}
+    lattice: {type: square, spacing: 0.02, origin: [0, 0], offset: 0.5}
+    temperature: 10
+  - name: ice
+    material: water
+    phase: solid
+    motion: anchored
+    shape: {type: box, lo: [0.5, 0.76], hi: [0.7, 0.96]}
+    lattice: {type: square, spacing: 0.02, origin: [0, 0], offset: 0.5}
+    temperature: 0.0
   - name: floor
-    material: floor
+    material: water
+    phase: solid
+    motion: anchored
+    shape: {type: box, lo: [0, 0], hi: [1.2, 0.06]}
+    lattice: {type: square, spacing: 0.02, origin: [0, 0], offset: 0.5}
+    temperature: -10
+    hold_temperature: true
+  - name: tank
+    material: tank
     phase: solid
     motion: fixed
-    shape: {type: box, lo: [-24, -2], hi: [24, 1]}
-    lattice: {type: square, spacing: 1.0}
-    temperature: -6.0
+    shape: {type: box, lo: [-0.06, -0.06], hi: [1.26, 1.26], exclude: [{type: box, lo: [0, 0], hi: [1.2, 1.2]}]}
+    lattice: {type: square, spacing: 0.02, origin: [0, 0], offset: 0.5}
+    temperature: 10
     hold_temperature: true
-  - name: cube1
-    material: water
-    phase: solid
-    shape: {type: box, lo: [-15, 70], hi: [-5, 80]}
-    lattice: {type: square, spacing: 1.0}
-    temperature: 0.0
-    velocity: [0, -0.02]
-  - name: cube2
-    material: water
-    phase: solid
-    shape: {type: box, lo: [-5, 80], hi: [5, 90]}
-    lattice: {type: square, spacing: 1.0}
-    temperature: 0.0
-    velocity: [0, -0.02]
-  - name: cube3
-    material: water
-    phase: solid
-    shape: {type: box, lo: [5, 90], hi: [15, 100]}
-    lattice: {type: square, spacing: 1.0}
-    temperature: 0.0
-    velocity: [0, -0.02]
 effects:
   continuity: {diffusion: 0.1}
   pressure: {}
   viscosity: {}
-  artificial_viscosity: {coefficient: 0.05}
   walls: {}
-  surface: {}
+  gravity: {acceleration: [0, -10000]}
+  body_force: {acceleration: [0, 10000], materials: [water]}
   shifting: {}
-  gravity: {acceleration: [0, -5.0e-4]}
-  heat_conduction: {}
+  buoyancy: {}
+  heat_conduction: {mean: harmonic}
   phase_change: {}
-  bonds: {}
-  rheo_solid:
-    pairs:
-      - {materials: [water, water], k: 1.0, cutoff: 1.0, damping: 1.0}
-      - {materials: [water, floor], k: 1.0, cutoff: 1.0, damping: 1.0}
 time:
-  dt: 0.1
-  steps: 20000
+  dt: 1.0
+  adaptive: true
+  end_time: 6
 output:
-  every_steps: 500
-  bonds_as_lines: true
+  every_time: 0.25

@@ -28,7 +28,7 @@ struct Command {
   rheo::RunOptions run;
   bool progress = false, no_progress = false;
   std::string sweep_input, metrics;
-  std::vector<std::string> sweeps, sweep_sets;
+  std::vector<std::string> sweeps, sweep_sets, unsets;
   rheo::SweepOptions sweep;
   std::string topic, topic_name, table;
   bool version = false;
@@ -50,6 +50,7 @@ void add_commands(CLI::App& app, Command& c) {
   scene_opt->excludes(restart_opt);
   run->add_option("-o,--output", c.run.outdir, "output folder")->capture_default_str()->excludes(restart_opt);
   run->add_option("--set", c.sets, "override a scene key: key.path=value (value parsed as YAML)");
+  run->add_option("--unset", c.unsets, "remove a scene key (applied after every --set): key.path, e.g. effects.buoyancy");
   run->add_option("--threads", c.run.threads, "OpenMP threads (default: all cores; on restart: the checkpoint's)")
       ->check(CLI::Range(1, kMaxThreads));
   run->add_flag("--fixed-threads", c.run.fixed_threads,
@@ -63,6 +64,7 @@ void add_commands(CLI::App& app, Command& c) {
   c.check_cmd = app.add_subcommand("check", "validate a scene and print what it would run");
   c.check_cmd->add_option("scene", c.scene_path, "scene file (YAML)")->required();
   c.check_cmd->add_option("--set", c.sets, "override a scene key: key.path=value");
+  c.check_cmd->add_option("--unset", c.unsets, "remove a scene key (applied after every --set): key.path");
 
   c.sweep_cmd = app.add_subcommand("sweep", "run a scene over the cartesian product of swept keys");
   auto* sweep = c.sweep_cmd;
@@ -70,6 +72,7 @@ void add_commands(CLI::App& app, Command& c) {
       ->required();
   sweep->add_option("--sweep", c.sweeps, "key.path=v1,v2,... (values parsed as YAML; repeat for more keys)");
   sweep->add_option("--set", c.sweep_sets, "override a key in every case: key.path=value");
+  sweep->add_option("--unset", c.unsets, "remove a key in every case (after every --set): key.path");
   sweep->add_option("-o,--output", c.sweep.outdir, "sweep folder (one sub-folder per case)")->capture_default_str();
   sweep->add_option("-j,--jobs", c.sweep.jobs, "cases run at once")->capture_default_str()->check(CLI::Range(1, 4096));
   sweep->add_option("--threads", c.sweep.threads, "threads per case (default: cores / jobs)")
@@ -128,6 +131,10 @@ int execute(Command& c) {
   if (*c.help_cmd) return help(c);
   if (c.progress) c.run.progress = 1;
   if (c.no_progress) c.run.progress = 0;
+  for (const auto& u : c.unsets) {  // after every --set, in the order given
+    c.sets.push_back("!" + u);
+    c.sweep_sets.push_back("!" + u);
+  }
   if (*c.run_cmd && c.scene_path.empty() && c.restart_dir.empty()) {
     std::cerr << "rheo: error: run: give a scene file, or --restart DIR\n";
     return rheo::kExitBadInput;

@@ -122,8 +122,33 @@ double bytes_per_particle(int dim, double support_over_spacing, double sites) {
   return 600.0 + 8.0 * std::min(candidates, sites);
 }
 
-// ---- overrides: key.path=value, value parsed as YAML --------------------------------------
+// ---- overrides: key.path=value, value parsed as YAML; !key.path removes the key -------------
+void apply_removal(YAML::Node root, const std::string& path, ErrorList& errors) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  const YAML::Mark none = YAML::Mark::null_mark();
+  YAML::Node cur = root;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    if (!cur.IsMap() || !cur[parts[k]].IsDefined()) {
+      errors.add(none, "--unset " + path, "there is no key '" + parts[k] + "' to remove" +
+                                              (cur.IsSequence() ? " (list items cannot be removed)" : ""));
+      return;
+    }
+    if (k + 1 == parts.size()) {
+      cur.remove(parts[k]);
+      return;
+    }
+    YAML::Node next = cur[parts[k]];
+    cur.reset(next);
+  }
+}
+
 void apply_override(YAML::Node root, const std::string& assignment, ErrorList& errors) {
+  if (!assignment.empty() && assignment[0] == '!') {
+    apply_removal(root, assignment.substr(1), errors);
+    return;
+  }
   const auto eq = assignment.find('=');
   const YAML::Mark none = YAML::Mark::null_mark();
   if (eq == std::string::npos || eq == 0) {

@@ -103,7 +103,8 @@ struct SceneError : InputError {
   std::vector<std::string> messages;
 };
 
-// Reads, applies `key.path=value` overrides (values parsed as YAML), validates.
+// Reads, applies the overrides in order (`key.path=value`, the value parsed as YAML; `!key.path`
+// removes the key), validates.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 Scene load_scene_text(const std::string& text, const std::string& name,
                       const std::vector<std::string>& overrides = {});

@@ -17,7 +17,7 @@ except ImportError as e:
 
 rheo, configs, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
-subprocess.run([rheo, "run", os.path.join(configs, "melt.yaml"), "-o", work, "-q", "--threads", "1",
+subprocess.run([rheo, "run", os.path.join(configs, "ice_drop.yaml"), "-o", work, "-q", "--threads", "1",
                 "--set", "time.steps=200", "--set", "output.every_steps=100",
                 "--set", "output.formats=[vtu, hdf5]"], check=True)
 frames = sorted(f for f in os.listdir(os.path.join(work, "frames")) if f.startswith("particles_") and f.endswith(".h5"))

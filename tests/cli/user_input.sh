@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Command-line input that a user can type and must be refused with exit 2 and a clear message:
 #   1. thread and job counts below 1 (run and sweep);
-#   2. a lattice that does not fit in the memory this process may use (ulimit -v), refused at
+#   2. --unset of a key that is not there (run, check, sweep), while --unset of one that is
+#      removes it (the effect leaves the listed effects);
+#   3. a lattice that does not fit in the memory this process may use (ulimit -v), refused at
 #      the spacing before anything is allocated, naming the particle count and both sizes.
 # Usage: user_input.sh RHEO CONFIGS WORKDIR
 set -uo pipefail
@@ -24,6 +26,17 @@ for n in 0 -1; do
   expect_2 "--threads: Value $n not in range 1" "$rheo" sweep "$configs/taylor_green.yaml" --sweep time.steps=1,2 -o never --threads "$n"
   expect_2 "--jobs: Value $n not in range 1" "$rheo" sweep "$configs/taylor_green.yaml" --sweep time.steps=1,2 -o never -j "$n"
 done
+
+for cmd in "run $configs/melt.yaml -o never" "check $configs/melt.yaml" "sweep $configs/melt.yaml --sweep time.end_time=1,2 -o never"; do
+  # shellcheck disable=SC2086
+  expect_2 "melt.yaml: error: --unset effects.buoyancy.beta: there is no key 'buoyancy'|--unset effects.buoyancy.beta: there is no key 'beta' to remove" \
+    "$rheo" $cmd --unset effects.buoyancy.beta
+done
+"$rheo" check "$configs/melt.yaml" --unset effects.buoyancy > check.txt || fail "check --unset effects.buoyancy"
+grep -q "^effects .*heat_conduction" check.txt || fail "check printed no effects line"
+! grep -q "^effects .*buoyancy" check.txt || fail "--unset effects.buoyancy left buoyancy on: $(grep ^effects check.txt)"
+"$rheo" check "$configs/melt.yaml" | grep -q "^effects .*buoyancy" || fail "melt.yaml without --unset has no buoyancy"
+echo "  --unset effects.buoyancy switches the effect off"
 
 # 4e6 particles need about 3.6 GB; under a 2 GB address-space limit they are refused.
 ( ulimit -v 2000000

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Renders a short melt run (configs/melt.yaml) with ParaView's pvbatch, coloured by temperature
+# Renders a short melt run (configs/ice_drop.yaml) with ParaView's pvbatch, coloured by temperature
 # and by phase in one render_frames.py call (--last 2 of 3 frames), and checks that exactly the
 # expected PNGs appear and are not blank. Exit 77 (skipped) only when ParaView cannot be unpacked.
 set -euo pipefail
 rheo="$1"; src="$2"; work="$3"
 rm -rf "$work"
-"$rheo" run "$src/configs/melt.yaml" -o "$work/run" -q --threads 1 \
+"$rheo" run "$src/configs/ice_drop.yaml" -o "$work/run" -q --threads 1 \
     --set time.steps=400 --set output.every_steps=200
 "$src/scripts/paraview.sh" setup || exit $?
 "$src/scripts/paraview.sh" pvbatch "$src/postprocess/render_frames.py" "$work/run" \

@@ -3,7 +3,7 @@
 
 usage: test_postprocess.py RHEO SRC WORK
 
-Runs configs/stefan.yaml (full, about 4 s) and a short configs/melt.yaml with the rheo program
+Runs configs/stefan.yaml (full, about 4 s) and a short configs/ice_drop.yaml with the rheo program
 RHEO into WORK, then plot_thermo.py, melt_front.py and plot_sweep.py (on the fixture
 tests/postprocess/sweep_summary.csv), and checks that the PNGs exist and are not blank and that
 the numbers make sense: melt fractions in [0, 1] and equal to 1 - solid_fraction of thermo.csv,
@@ -95,7 +95,7 @@ def main():
     stefan, melt = os.path.join(work, "stefan"), os.path.join(work, "melt")
     run([rheo, "run", os.path.join(SRC, "configs", "stefan.yaml"), "-o", stefan, "-q",
          "--threads", "1"])
-    run([rheo, "run", os.path.join(SRC, "configs", "melt.yaml"), "-o", melt, "-q", "--threads",
+    run([rheo, "run", os.path.join(SRC, "configs", "ice_drop.yaml"), "-o", melt, "-q", "--threads",
          "1", "--set", "time.steps=1000", "--set", "output.every_steps=250"])
     if failures:
         return 1

@@ -242,7 +242,7 @@ TEST(Engine, KeepOwnedDropsTheBondsOfRemovedParticles) {
 // The thread governor changes the thread count between steps while other processes share the
 // cores; a run whose count changes every step ends bit-identical to a run on one thread.
 TEST(Engine, ThreadCountChangedBetweenStepsGivesTheSameResults) {
-  for (const char* name : {"dam_break.yaml", "melt.yaml"}) {
+  for (const char* name : {"dam_break.yaml", "ice_drop.yaml"}) {
     const Scene sc = load_scene(test::config(name));
     auto one = test::run_with_threads(sc, 1, 40);
     const int before = omp_get_max_threads();

@@ -62,13 +62,13 @@ TEST(FastPaths, TaylorGreenKernelsAndShifting) {
                                          {"taylor_green.yaml", {"kernel.type=rk0"}},
                                          {"taylor_green.yaml", {"kernel.type=rk2"}},
                                          {"taylor_green.yaml", {"kernel.type=quintic", "effects.continuity.form=fluctuation"}},
-                                         {"taylor_green.yaml", {"kernel.type=quintic", "effects.shifting=null"}},
+                                         {"taylor_green.yaml", {"kernel.type=quintic", "!effects.shifting"}},
                                          {"taylor_green.yaml", {"effects.continuity.update=split"}}})
     expect_same_runs(c, 30);
 }
 
 TEST(FastPaths, PoiseuilleIceCubesMelt) {
-  for (const Case& c : std::vector<Case>{{"poiseuille.yaml", {}}, {"ice_cubes.yaml", {}}, {"melt.yaml", {}}})
+  for (const Case& c : std::vector<Case>{{"poiseuille.yaml", {}}, {"ice_cubes.yaml", {}}, {"ice_drop.yaml", {}}, {"melt.yaml", {"!time.end_time"}}})
     expect_same_runs(c, 40);
 }
 

@@ -49,6 +49,27 @@ TEST(Scene, OverridesApplyAndShowInResolvedScene) {
   EXPECT_EQ(sc.resolved["time"]["steps"].as<int>(), 25);
 }
 
+// `--unset key.path` (an override "!key.path") removes a key after the --set before it: an
+// effect switched off, a default restored; a key that is not there is a located error.
+TEST(Scene, UnsetRemovesAKeyAndRefusesOneThatIsNotThere) {
+  const std::string with_shifting = replace(kMinimal, "  pressure: {}", "  pressure: {}\n  shifting: {}");
+  EXPECT_TRUE(load_scene_text(with_shifting, "scene.yaml").effect("shifting"));
+  const Scene sc = load_scene_text(with_shifting, "scene.yaml",
+                                   {"materials.water.viscosity=0.5", "!effects.shifting", "!materials.water.viscosity"});
+  EXPECT_FALSE(sc.effect("shifting"));
+  EXPECT_FALSE(sc.resolved["effects"]["shifting"].IsDefined());
+  EXPECT_DOUBLE_EQ(sc.materials[0].viscosity.eta, 0.0);
+  auto e = errors_of(kMinimal, {"!effects.buoyancy"});
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0], "scene.yaml: error: --unset effects.buoyancy: there is no key 'buoyancy' to remove");
+  e = errors_of(kMinimal, {"!bodies.0"});
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0], "scene.yaml: error: --unset bodies.0: there is no key '0' to remove (list items cannot be removed)");
+  // The scene must still be whole: removing what a scene needs is refused like a missing key.
+  e = errors_of(kMinimal, {"!time"});
+  ASSERT_GE(e.size(), 1u);
+}
+
 TEST(Scene, UnknownKeyNamesLineColumnAndSuggestion) {
   const auto e = errors_of(replace(kMinimal, "    viscosity: 0.1", "    viscosty: 0.1"));
   ASSERT_EQ(e.size(), 1u);
@@ -124,7 +145,7 @@ TEST(Scene, YamlSyntaxErrorHasPosition) {
 TEST(Scene, EveryShippedConfigLoads) {
   for (const char* name : {"taylor_green.yaml", "poiseuille.yaml", "couette.yaml", "hydrostatic.yaml",
                            "dam_break.yaml", "dam_break_water.yaml", "dam_break_3d.yaml",
-                           "conduction_step.yaml", "stefan.yaml", "ice_cubes.yaml", "melt.yaml",
+                           "conduction_step.yaml", "stefan.yaml", "ice_cubes.yaml", "ice_drop.yaml", "melt.yaml",
                            "balloon.yaml", "melt_bar.yaml"}) {
     EXPECT_NO_THROW(load_scene(test::config(name))) << name;
   }

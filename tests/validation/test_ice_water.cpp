@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 #include <unordered_set>
+#include <vector>
 
 #include "tests/test_util.hpp"
 
@@ -76,6 +77,65 @@ TEST(IceWaterValidation, MeltWaterSinksInAWarmBathAndRisesInACold) {
   ASSERT_GT(cold.cold_samples, 1000);
   EXPECT_GT(cold.melt_vy, 0.1 * cold.fastest);
   EXPECT_GT(cold.cold_vy, 0.3 * cold.fastest);
+}
+
+// The main scene (configs/melt.yaml): the block in a 10 C bath over a floor held at -10 C, with
+// and without buoyancy, to t = 3. With it the melt water sinks below the block, cold water
+// collects on the floor and the block melts faster; without it nothing moves. The floor freezes
+// water into an anchored crust in both.
+struct MainScene {
+  double melted = 0.0;    // share of the block's particles fluid at the end
+  double plume_vy = 0.0;  // mean v_y of the fluid below the block (|x - 0.6| < 0.1, 0.3 < y < 0.7)
+  double low_T = 0.0;     // mean T of the fluid below y = 0.4 at the end
+  double fastest = 0.0;   // largest fluid speed at the end
+  std::size_t crust = 0;  // particles that were water and are anchored solid at the end
+};
+
+MainScene main_scene(bool buoyancy) {
+  std::vector<std::string> sets = {"time.end_time=3"};
+  if (!buoyancy) sets.push_back("!effects.buoyancy");
+  // The block's and the water's particles, from the first step (nothing has changed phase yet).
+  std::unordered_set<std::int64_t> block, water;
+  auto sim = test::run(load_scene(test::config("melt.yaml"), sets), [&](Simulation& s) {
+    if (!block.empty()) return;
+    const Particles& p = s.state().p;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      if (p.motion[i] == Motion::anchored && p.x[i][1] > 0.5) block.insert(p.id[i]);
+      if (p.phase[i] == Phase::fluid) water.insert(p.id[i]);
+    }
+  });
+  const Particles& p = sim->state().p;
+  MainScene m;
+  double vy = 0.0, t_low = 0.0;
+  int n_plume = 0, n_low = 0, ice_fluid = 0;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    if (p.phase[i] == Phase::fluid) {
+      ice_fluid += block.count(p.id[i]) > 0;
+      m.fastest = std::max(m.fastest, p.v[i].norm());
+      if (std::abs(p.x[i][0] - 0.6) < 0.1 && p.x[i][1] > 0.3 && p.x[i][1] < 0.7) vy += p.v[i][1], ++n_plume;
+      if (p.x[i][1] < 0.4) t_low += p.T[i], ++n_low;
+    } else if (water.count(p.id[i]) && p.motion[i] == Motion::anchored) {
+      ++m.crust;
+    }
+  }
+  EXPECT_EQ(block.size(), 100u);
+  m.melted = static_cast<double>(ice_fluid) / static_cast<double>(block.size());
+  m.plume_vy = vy / std::max(n_plume, 1);
+  m.low_T = t_low / std::max(n_low, 1);
+  std::printf("main scene %s buoyancy, t = 3: block melted %.0f %%, fluid below it v_y %+.4f, fluid below y = 0.4 "
+              "at %.2f C, fastest %.4f, crust %zu particles\n",
+              buoyancy ? "with" : "without", 100 * m.melted, m.plume_vy, m.low_T, m.fastest, m.crust);
+  return m;
+}
+
+TEST(IceWaterValidation, MainSceneMeltWaterSinksAndFillsTheBathFromBelow) {
+  const MainScene with = main_scene(true), without = main_scene(false);
+  EXPECT_LT(with.plume_vy, -0.3 * with.fastest);  // the plume is the flow
+  EXPECT_LT(without.fastest, 1e-3);               // conduction alone moves nothing
+  EXPECT_GT(with.melted, without.melted + 0.05);
+  EXPECT_LT(with.low_T, without.low_T - 0.3);     // cold water has collected at the bottom
+  EXPECT_GT(without.crust, 100u);                 // the floor freezes the water above it
+  EXPECT_GT(with.crust, 100u);
 }
 
 }  // namespace
