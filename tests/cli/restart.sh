@@ -28,7 +28,7 @@ wait_log() {  # wait_log DIR PID REGEX: until DIR/log.txt has a line matching RE
   done
 }
 
-for scene in dam_break taylor_green melt; do
+for scene in dam_break taylor_green ice_drop; do
   echo "== $scene"
   case $scene in dam_break) steps=1000 ;; taylor_green) steps=600 ;; *) steps=200 ;; esac
   opts=(--set time.steps=$steps --set output.every_steps=$((steps / 10)) --set output.checkpoint.every_time=-1
