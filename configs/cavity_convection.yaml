@@ -1,7 +1,10 @@
 # Natural convection in a square cavity (de Vahl Davis 1983; ../shared/data/natural_convection_cavity.csv),
 # reduced units: L = 1, alpha = kappa / (rho c_v) = 1, nu = 0.71 (Pr = 0.71), beta = 1, Delta T = 1,
-# so Ra = g beta Delta T L^3 / (nu alpha) = g / 0.71: g = 710 gives Ra = 1e3. Ra = 1e4: g = 7100
-# (gravity and body_force) and sound_speed 843, 10 sqrt(g L).
+# so Ra = g beta Delta T L^3 / (nu alpha) = g / 0.71: g = 710 gives Ra = 1e3. Sound speed
+# 3 sqrt(g L) = 79.94: the fastest flow is at most 0.26 sqrt(g L) at Ra = 1e3-1e6 (de Vahl
+# Davis' v_max), so the Mach number stays below 0.09; 10 sqrt(g L) takes 3 times the steps and
+# is no closer (tests/validation/test_buoyancy.cpp). Other Ra: g = 0.71 Ra in gravity and
+# body_force, and sound_speed 3 sqrt(g) in the three materials.
 # The fluid fills [0, 1]^2 (40 x 40 particles); the left wall (three rows, x < 0) is held at
 # T = 1, the right (x > 1) at T = 0, with `held: mirrored` so that these temperatures hold on the
 # wall faces x = 0 and x = 1 (where the walls' mirrored velocity puts the no-slip plane too);
@@ -11,13 +14,12 @@
 # needs the first-order correction (quintic alone: 14 % slow at any resolution).
 # Velocities come out in units of alpha / L; the Nusselt number averaged over the cavity (= the
 # hot wall's at steady state): Nu = 1 + sum_fluid V u_x T / (alpha Delta T L).
-# Benchmark at Ra = 1e3: Nu = 1.118, u_max = 3.649 (vertical centreline), v_max = 3.697
-# (horizontal). Measured (steady, averaged over t = 0.5-1.0): 20 across Nu 1.1210, u_max 3.579,
-# v_max 3.614; 40 across 1.1192, 3.626, 3.677 (tests/validation/test_buoyancy.cpp). Ra = 1e4
-# (2.243, 16.178, 19.617), 40 across to t = 0.5: 2.218, 15.72, 19.18. Ra = 1e5 (4.519, 34.73,
-# 68.59; g = 71000, sound_speed 2665) and Ra = 1e6 (8.800, 64.63, 219.36; g = 710000, sound_speed
-# 8426; 80 across is 8-10 % short, not yet within the tolerances): label validation_long,
-# figures in the README.
+# Benchmark (Nu, u_max on the vertical centreline, v_max on the horizontal) and this scene at
+# 40 across, steady, averaged over the second half of the run (tests/validation/test_buoyancy.cpp):
+#   Ra = 1e3, to t = 1:    1.118, 3.649, 3.697;    +0.42 %, -0.45 %, -0.05 %
+#   Ra = 1e4, to t = 0.5:  2.243, 16.178, 19.617;  -0.39 %, -1.50 %, -0.69 %
+#   Ra = 1e5, to t = 0.2:  4.519, 34.73, 68.59;    60 across -0.18 %, -0.95 %, -0.89 %
+#   Ra = 1e6, to t = 0.1:  8.800, 64.63, 219.36;   80 across -1.85 %, -1.27 %, -1.38 %
 title: Natural convection in a square cavity, Ra = 1e3, Pr = 0.71 (reduced units)
 dimension: 2
 domain:
@@ -29,9 +31,9 @@ kernel:
   z_min: 8
   support_radius: 0.075
 materials:
-  air: {density: 1.0, sound_speed: 266.458, viscosity: 0.71, specific_heat: 1.0, conductivity: 1.0, expansion: {beta: 1.0, T_ref: 0.5}}
-  wall: {density: 1.0, sound_speed: 266.458, specific_heat: 1.0, conductivity: 1.0}
-  insulator: {density: 1.0, sound_speed: 266.458, specific_heat: 1.0, conductivity: 0.0}
+  air: {density: 1.0, sound_speed: 79.94, viscosity: 0.71, specific_heat: 1.0, conductivity: 1.0, expansion: {beta: 1.0, T_ref: 0.5}}
+  wall: {density: 1.0, sound_speed: 79.94, specific_heat: 1.0, conductivity: 1.0}
+  insulator: {density: 1.0, sound_speed: 79.94, specific_heat: 1.0, conductivity: 0.0}
 bodies:
   - name: air
     material: air

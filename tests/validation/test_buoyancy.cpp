@@ -84,12 +84,13 @@ struct CavityResult {
   double nu = 0.0, u_max = 0.0, v_max = 0.0;
 };
 
-CavityResult cavity(int n, double ra = 1e3, double t_end = 0.0) {
+CavityResult cavity(int n, double ra, double t_end) {
   const double dx = 1.0 / n, w = 3.0 * dx;
-  // Ra = g / 0.71; sound speed 10 sqrt(g L); to t = 1 (Ra = 1e3) or 0.5 (faster flow) unless
-  // given, averaged over the second half.
-  const double g = 0.71 * ra, c = 10.0 * std::sqrt(g);
-  if (t_end <= 0.0) t_end = ra > 1e3 ? 0.5 : 1.0;
+  // Ra = g / 0.71. Sound speed 3 sqrt(g L): the fastest flow is at most 0.26 sqrt(g L) at every
+  // Ra here (de Vahl Davis' v_max), so the Mach number stays below 0.09. A faster sound speed
+  // is slower and, measured, no closer: at Ra = 1e4, 40 across, 10 sqrt(g L) gave Nu -1.12 %,
+  // u_max -2.86 %, v_max -2.22 % in 3 times the steps, against -0.39 %, -1.50 %, -0.69 %.
+  const double g = 0.71 * ra, c = 3.0 * std::sqrt(g);
   auto num = [](double v) { return std::to_string(v); };
   auto box = [&](double x0, double y0, double x1, double y1) {
     return "{type: box, lo: [" + num(x0) + ", " + num(y0) + "], hi: [" + num(x1) + ", " + num(y1) + "]}";
@@ -104,7 +105,7 @@ CavityResult cavity(int n, double ra = 1e3, double t_end = 0.0) {
   sets.push_back("effects.gravity.acceleration=[0, " + num(-g) + "]");
   sets.push_back("effects.body_force.acceleration=[0, " + num(g) + "]");
   sets.push_back("time.end_time=" + num(t_end));
-  if (ra > 1e5) sets.push_back("time.dt_min=1e-9");  // Ra = 1e6 at 80 across: dt = 3.7e-7 by the CFL bound
+  if (ra > 1e5) sets.push_back("time.dt_min=1e-9");  // Ra = 1e6: dt about 1e-6 by the CFL bound
   const Scene sc = load_scene(test::config("cavity_convection.yaml"), sets);
   CavityResult sum;
   int samples = 0;
@@ -135,63 +136,45 @@ void report(const char* ra, int n, const CavityResult& r, double nu_ref, double 
               100 * (r.v_max / v_ref - 1));
 }
 
-#if RHEO_VALIDATION_LONG
-// Long form (label validation_long): a ladder of three resolutions at Ra = 1e5, to t = 0.2
-// (steady from about 0.1), and Ra = 1e6 at 80 across to t = 0.1. The finest is within 2 % (Nu)
-// and 3 % (u_max, v_max); along the ladder the largest of the three errors falls.
-TEST(BuoyancyValidation, CavityAtRa1e5ConvergesToDeVahlDavis) {
-  const double nu_ref = 4.519, u_ref = 34.73, v_ref = 68.59;
-  double previous = 1.0;
-  for (int n : {30, 45, 60}) {
-    const CavityResult r = cavity(n, 1e5, 0.2);
-    report("1e5", n, r, nu_ref, u_ref, v_ref);
-    const double worst = std::max({std::abs(r.nu / nu_ref - 1) / 2, std::abs(r.u_max / u_ref - 1) / 3,
-                                   std::abs(r.v_max / v_ref - 1) / 3});  // in units of the tolerances (%)
-    EXPECT_LT(worst, previous) << n << " across";
-    previous = worst;
-    if (n == 60) {
-      EXPECT_NEAR(r.nu / nu_ref, 1.0, 0.02);
-      EXPECT_NEAR(r.u_max / u_ref, 1.0, 0.03);
-      EXPECT_NEAR(r.v_max / v_ref, 1.0, 0.03);
-    }
-  }
-}
-
-TEST(BuoyancyValidation, CavityAtRa1e6MatchesDeVahlDavis) {
-  const double nu_ref = 8.800, u_ref = 64.63, v_ref = 219.36;
-  const CavityResult r = cavity(80, 1e6, 0.1);
-  report("1e6", 80, r, nu_ref, u_ref, v_ref);
-  EXPECT_NEAR(r.nu / nu_ref, 1.0, 0.02);
-  EXPECT_NEAR(r.u_max / u_ref, 1.0, 0.03);
-  EXPECT_NEAR(r.v_max / v_ref, 1.0, 0.03);
-}
-#else
-// A ladder of three resolutions at Ra: the finest within 2 % (Nu) and 3 % (u_max, v_max), and
-// its largest error (in units of those tolerances) below the coarsest's.
-void ladder(const char* ra_text, double ra, double nu_ref, double u_ref, double v_ref) {
+// A ladder of three resolutions at Ra, each run to t_end and averaged over its second half: the
+// finest within 2 % (Nu) and 3 % (u_max, v_max) of the benchmark, and the largest of the three
+// errors (in units of those tolerances) falling at every step.
+void ladder(const char* ra_text, double ra, std::vector<int> resolutions, double t_end, double nu_ref, double u_ref,
+            double v_ref) {
   auto worst = [&](const CavityResult& r) {
     return std::max({std::abs(r.nu / nu_ref - 1) / 0.02, std::abs(r.u_max / u_ref - 1) / 0.03,
                      std::abs(r.v_max / v_ref - 1) / 0.03});
   };
-  std::vector<double> errors;
+  double previous = 1e9;
   CavityResult finest;
-  for (int n : {20, 30, 40}) {
-    finest = cavity(n, ra);
+  for (int n : resolutions) {
+    finest = cavity(n, ra, t_end);
     report(ra_text, n, finest, nu_ref, u_ref, v_ref);
-    errors.push_back(worst(finest));
+    EXPECT_LT(worst(finest), previous) << n << " across must be closer than the coarser run";
+    previous = worst(finest);
   }
   EXPECT_NEAR(finest.nu / nu_ref, 1.0, 0.02);
   EXPECT_NEAR(finest.u_max / u_ref, 1.0, 0.03);
   EXPECT_NEAR(finest.v_max / v_ref, 1.0, 0.03);
-  EXPECT_LT(errors.back(), errors.front()) << "the finest run must be the closer one";
 }
 
-TEST(BuoyancyValidation, CavityAtRa1e3MatchesDeVahlDavis) {
-  ladder("1e3", 1e3, 1.118, 3.649, 3.697);  // ../shared/data/natural_convection_cavity.csv
+// Benchmark values: ../shared/data/natural_convection_cavity.csv (de Vahl Davis 1983).
+#if RHEO_VALIDATION_LONG
+// Long form (label validation_long): Ra = 1e6, to t = 0.1 (steady from about 0.05).
+TEST(BuoyancyValidation, CavityAtRa1e6ConvergesToDeVahlDavis) {
+  ladder("1e6", 1e6, {60, 80, 100}, 0.1, 8.800, 64.63, 219.36);
+}
+#else
+TEST(BuoyancyValidation, CavityAtRa1e3ConvergesToDeVahlDavis) { ladder("1e3", 1e3, {20, 30, 40}, 1.0, 1.118, 3.649, 3.697); }
+
+TEST(BuoyancyValidation, CavityAtRa1e4ConvergesToDeVahlDavis) {
+  ladder("1e4", 1e4, {20, 30, 40}, 0.5, 2.243, 16.178, 19.617);
 }
 
-TEST(BuoyancyValidation, CavityAtRa1e4MatchesDeVahlDavis) { ladder("1e4", 1e4, 2.243, 16.178, 19.617); }
-
+// Ra = 1e5 to t = 0.2 (steady from about 0.1; averaged over 0.06-0.12 instead, u_max is 3 % high).
+TEST(BuoyancyValidation, CavityAtRa1e5ConvergesToDeVahlDavis) {
+  ladder("1e5", 1e5, {30, 45, 60}, 0.2, 4.519, 34.73, 68.59);
+}
 #endif
 
 }  // namespace
