@@ -123,19 +123,42 @@ double bytes_per_particle(int dim, double support_over_spacing, double sites) {
 }
 
 // ---- overrides: key.path=value, value parsed as YAML; !key.path removes the key -------------
-void apply_removal(YAML::Node root, const std::string& path, ErrorList& errors) {
+std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+// Walks to the parent of the last part (through list indices too) and removes that map key.
+void apply_removal(YAML::Node root, const std::string& path, ErrorList& errors) {
+  const std::vector<std::string> parts = split_path(path);
   const YAML::Mark none = YAML::Mark::null_mark();
   YAML::Node cur = root;
   for (std::size_t k = 0; k < parts.size(); ++k) {
+    const bool last = k + 1 == parts.size();
+    if (cur.IsSequence() && !last) {
+      std::size_t idx = 0;
+      try {
+        idx = std::stoul(parts[k]);
+      } catch (...) {
+        idx = cur.size();
+      }
+      if (idx >= cur.size()) {
+        errors.add(none, "--unset " + path, "'" + parts[k] + "' is not an index of the list (its items are 0 to " +
+                                                std::to_string(cur.size() - 1) + ")");
+        return;
+      }
+      YAML::Node next = cur[idx];
+      cur.reset(next);
+      continue;
+    }
     if (!cur.IsMap() || !cur[parts[k]].IsDefined()) {
       errors.add(none, "--unset " + path, "there is no key '" + parts[k] + "' to remove" +
                                               (cur.IsSequence() ? " (list items cannot be removed)" : ""));
       return;
     }
-    if (k + 1 == parts.size()) {
+    if (last) {
       cur.remove(parts[k]);
       return;
     }
@@ -163,9 +186,7 @@ void apply_override(YAML::Node root, const std::string& assignment, ErrorList& e
     errors.add(none, "--set " + path, "value is not valid YAML: " + ex.msg);
     return;
   }
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  const std::vector<std::string> parts = split_path(path);
   YAML::Node cur = root;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const std::string& part = parts[k];

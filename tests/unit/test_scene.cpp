@@ -65,6 +65,12 @@ TEST(Scene, UnsetRemovesAKeyAndRefusesOneThatIsNotThere) {
   e = errors_of(kMinimal, {"!bodies.0"});
   ASSERT_EQ(e.size(), 1u);
   EXPECT_EQ(e[0], "scene.yaml: error: --unset bodies.0: there is no key '0' to remove (list items cannot be removed)");
+  // Through a list item to one of its keys.
+  const Scene jittered = load_scene_text(kMinimal, "scene.yaml", {"bodies.0.lattice.jitter=0.1", "!bodies.0.lattice.jitter"});
+  EXPECT_DOUBLE_EQ(jittered.bodies[0].lattice.jitter, 0.0);
+  e = errors_of(kMinimal, {"!bodies.3.lattice"});
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0], "scene.yaml: error: --unset bodies.3.lattice: '3' is not an index of the list (its items are 0 to 0)");
   // The scene must still be whole: removing what a scene needs is refused like a missing key.
   e = errors_of(kMinimal, {"!time"});
   ASSERT_GE(e.size(), 1u);
