@@ -130,32 +130,41 @@ std::vector<std::string> split_path(const std::string& path) {
   return parts;
 }
 
-// Walks to the parent of the last part (through list indices too) and removes that map key.
+// The item of list `list` that path part `part` names, or false with the error (`what` is the
+// option and its path, as the messages show it).
+bool list_item(const YAML::Node& list, const std::string& part, const std::string& what, std::size_t& idx,
+               ErrorList& errors) {
+  const YAML::Mark none = YAML::Mark::null_mark();
+  try {
+    idx = std::stoul(part);
+  } catch (...) {
+    errors.add(none, what, "'" + part + "' must be a list index");
+    return false;
+  }
+  if (idx >= list.size()) {
+    errors.add(none, what, "index " + part + " is past the end of the list");
+    return false;
+  }
+  return true;
+}
+
+// Walks to the parent of the last part (through list items too) and removes that map key.
 void apply_removal(YAML::Node root, const std::string& path, ErrorList& errors) {
   const std::vector<std::string> parts = split_path(path);
-  const YAML::Mark none = YAML::Mark::null_mark();
+  const std::string what = "--unset " + path;
   YAML::Node cur = root;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const bool last = k + 1 == parts.size();
     if (cur.IsSequence() && !last) {
       std::size_t idx = 0;
-      try {
-        idx = std::stoul(parts[k]);
-      } catch (...) {
-        idx = cur.size();
-      }
-      if (idx >= cur.size()) {
-        errors.add(none, "--unset " + path, "'" + parts[k] + "' is not an index of the list (its items are 0 to " +
-                                                std::to_string(cur.size() - 1) + ")");
-        return;
-      }
+      if (!list_item(cur, parts[k], what, idx, errors)) return;
       YAML::Node next = cur[idx];
       cur.reset(next);
       continue;
     }
     if (!cur.IsMap() || !cur[parts[k]].IsDefined()) {
-      errors.add(none, "--unset " + path, "there is no key '" + parts[k] + "' to remove" +
-                                              (cur.IsSequence() ? " (list items cannot be removed)" : ""));
+      errors.add(YAML::Mark::null_mark(), what, "there is no key '" + parts[k] + "' to remove" +
+                                                    (cur.IsSequence() ? " (list items cannot be removed)" : ""));
       return;
     }
     if (last) {
@@ -193,16 +202,7 @@ void apply_override(YAML::Node root, const std::string& assignment, ErrorList& e
     const bool last = k + 1 == parts.size();
     if (cur.IsSequence()) {
       std::size_t idx = 0;
-      try {
-        idx = std::stoul(part);
-      } catch (...) {
-        errors.add(none, "--set " + path, "'" + part + "' must be a list index");
-        return;
-      }
-      if (idx >= cur.size()) {
-        errors.add(none, "--set " + path, "index " + part + " is past the end of the list");
-        return;
-      }
+      if (!list_item(cur, part, "--set " + path, idx, errors)) return;
       if (last) {
         cur[idx] = value;
         return;

@@ -70,7 +70,7 @@ TEST(Scene, UnsetRemovesAKeyAndRefusesOneThatIsNotThere) {
   EXPECT_DOUBLE_EQ(jittered.bodies[0].lattice.jitter, 0.0);
   e = errors_of(kMinimal, {"!bodies.3.lattice"});
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_EQ(e[0], "scene.yaml: error: --unset bodies.3.lattice: '3' is not an index of the list (its items are 0 to 0)");
+  EXPECT_EQ(e[0], "scene.yaml: error: --unset bodies.3.lattice: index 3 is past the end of the list");
   // The scene must still be whole: removing what a scene needs is refused like a missing key.
   e = errors_of(kMinimal, {"!time"});
   ASSERT_GE(e.size(), 1u);
