@@ -417,10 +417,12 @@ def study(args):
 
 
 def effect_costs(args):
-    """Stage timers of the melt scene, the fluid-only dam break, a radiating melt, the cavity, an
-    anchored solid melting with a temperature-dependent viscosity, and the 3D melt."""
+    """Stage timers of the main melt scene, the bonded ice drop, the fluid-only dam break, a radiating
+    melt, the cavity, an anchored solid melting with a temperature-dependent viscosity, and the 3D
+    melt."""
     out = {}
-    for name, sets in (("ice_drop.yaml", ["time.steps=3000"]), ("dam_break.yaml", ["time.steps=1500"]),
+    for name, sets in (("melt.yaml", ["time.end_time=0.5"]), ("ice_drop.yaml", ["time.steps=3000"]),
+                       ("dam_break.yaml", ["time.steps=1500"]),
                        ("stability/radiating_splash.yaml", ["time.steps=1500"]),
                        ("cavity_convection.yaml", ["time.end_time=0.03"]),
                        ("stability/melting_wall.yaml", ["time.steps=3000"]), ("melt_3d.yaml", ["time.end_time=0.1"])):
@@ -588,7 +590,10 @@ def report(args, csv_path, costs, builds=None):
         md.append("![%s](images/%s)\n" % (prob.name, os.path.basename(png)))
     if costs:
         md.append("## What each effect costs\n")
-        md.append("Stage timers (`log.txt`) of `configs/ice_drop.yaml` (3000 steps: fluid, heat, phase change, bonds, "
+        md.append("Stage timers (`log.txt`) of the main scene `configs/melt.yaml` (to t = 0.5: an anchored ice block "
+                  "melting in a buoyant water bath over a freezing floor: fluid, walls, shifting, conduction with "
+                  "held walls, phase change, buoyancy, gravity taken off by a body force), of `configs/ice_drop.yaml` (3000 steps: fluid, heat, phase "
+                  "change, bonds, "
                   "contact, surface detection, shifting), of `configs/dam_break.yaml` (1500 steps, fluid only), of "
                   "`configs/stability/radiating_splash.yaml` (1500 steps: fluid, conduction, heat through the free "
                   "surface) and of `configs/cavity_convection.yaml` (to t = 0.03: fluid with RK1 and shifting, "
