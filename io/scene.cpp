@@ -1379,7 +1379,11 @@ SceneFacts scene_facts(const Scene& sc) {
   f.support_radius = sc.support_radius;
   f.materials = sc.materials;
   f.melt_temperature_given = sc.melt_temperature_given;
-  for (const BodySpec& b : sc.bodies) f.bodies.push_back({b.material, b.phase, b.motion});
+  // A body whose material is not one of the scene's has its error already; the effects' rules,
+  // which look its material up, see the bodies that have one.
+  for (const BodySpec& b : sc.bodies)
+    if (b.material >= 0 && static_cast<std::size_t>(b.material) < sc.materials.size())
+      f.bodies.push_back({b.material, b.phase, b.motion});
   f.effects = sc.effects;
   return f;
 }

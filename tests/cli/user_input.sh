@@ -4,7 +4,8 @@
 #   2. --unset of a key that is not there (run, check, sweep), while --unset of one that is
 #      removes it (the effect leaves the listed effects);
 #   3. a lattice that does not fit in the memory this process may use (ulimit -v), refused at
-#      the spacing before anything is allocated, naming the particle count and both sizes.
+#      the spacing before anything is allocated, naming the particle count and both sizes;
+#   4. a body left without a material: reported, and the effects' rules pass over it.
 # Usage: user_input.sh RHEO CONFIGS WORKDIR
 set -uo pipefail
 rheo="$1"; configs="$2"; work="$3"
@@ -37,6 +38,13 @@ grep -q "^effects .*heat_conduction" check.txt || fail "check printed no effects
 ! grep -q "^effects .*buoyancy" check.txt || fail "--unset effects.buoyancy left buoyancy on: $(grep ^effects check.txt)"
 "$rheo" check "$configs/melt.yaml" | grep -q "^effects .*buoyancy" || fail "melt.yaml without --unset has no buoyancy"
 echo "  --unset effects.buoyancy switches the effect off"
+
+# A body whose material is gone (materials replaced by a string, the body by a number) is an
+# error, and the effects' rules that look up bodies' materials pass over it (the long fuzz run,
+# seed 2, case 11698, once crashed here in surface_heat's rule).
+expect_2 "cooling_rod.yaml: error: --set materials: expected a map of materials by name" \
+  "$rheo" check "$configs/cooling_rod.yaml" --set bodies.0=99999999999999999999 --set 'materials="'
+echo "  a body without a material is reported, not looked up"
 
 # 4e6 particles need about 3.6 GB; under a 2 GB address-space limit they are refused.
 ( ulimit -v 2000000
