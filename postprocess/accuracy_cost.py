@@ -592,8 +592,8 @@ def report(args, csv_path, costs, builds=None):
         md.append("## What each effect costs\n")
         md.append("Stage timers (`log.txt`) of the main scene `configs/melt.yaml` (to t = 0.5: an anchored ice block "
                   "melting in a buoyant water bath over a freezing floor: fluid, walls, shifting, conduction with "
-                  "held walls, phase change, buoyancy, gravity taken off by a body force), of `configs/ice_drop.yaml` (3000 steps: fluid, heat, phase "
-                  "change, bonds, "
+                  "held walls, phase change, buoyancy, gravity taken off by a body force), of "
+                  "`configs/ice_drop.yaml` (3000 steps: fluid, heat, phase change, bonds, "
                   "contact, surface detection, shifting), of `configs/dam_break.yaml` (1500 steps, fluid only), of "
                   "`configs/stability/radiating_splash.yaml` (1500 steps: fluid, conduction, heat through the free "
                   "surface) and of `configs/cavity_convection.yaml` (to t = 0.03: fluid with RK1 and shifting, "
