@@ -57,6 +57,7 @@ add_library(rheo_core
   physics/fluid.cpp
   physics/walls.cpp
   physics/surface.cpp
+  physics/surface_tension.cpp
   physics/shifting.cpp
   physics/body_force.cpp
   physics/thermal.cpp

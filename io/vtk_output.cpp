@@ -92,6 +92,8 @@ const FrameField kFrameFields[] = {
      [](const Particles& p, Mats, std::size_t i, int) { return p.divr[i]; }},
     {"normal", 3, false, [](const Particles& p, Mats) { return !p.normal.empty(); },
      [](const Particles& p, Mats, std::size_t i, int c) { return p.normal[i][c]; }},
+    {"curvature", 1, false, [](const Particles& p, Mats) { return !p.curvature.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) { return p.curvature[i]; }},
     {"coordination", 1, true, [](const Particles& p, Mats) { return !p.coordination.empty(); },
      [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(p.coordination[i]); }},
     {"shift", 3, false, [](const Particles& p, Mats) { return !p.shift.empty(); },

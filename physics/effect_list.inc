@@ -4,7 +4,8 @@
 // effect's own file.
 //
 // Pre-force order matters: density, then RK moments (they need volumes), then P, then the wall
-// state (needs fluid P), gradients, T from e, surface, viscosity (needs grad v). Force effects
+// state (needs fluid P), gradients, T from e, surface, surface tension's curvature (needs the
+// surface particles and normals), viscosity (needs grad v). Force effects
 // run after every pre-force one. Continuity joins the drift after shifting, whose gradient pass
 // it reads; phase change after shifting (MODEL.md step 4); bonds after phase change, to react to
 // what froze or melted in the step. RHEO_WITH_THERMAL_SOLIDS=0 (CMake RHEO_WITH_THERMAL_SOLIDS=OFF)
@@ -18,6 +19,7 @@ RHEO_EFFECT(gradients)
 RHEO_EFFECT(temperature)
 #endif
 RHEO_EFFECT(surface)
+RHEO_EFFECT(surface_tension)
 RHEO_EFFECT(viscosity)
 RHEO_EFFECT(artificial_viscosity)
 RHEO_EFFECT(fluid_forces)

@@ -23,6 +23,7 @@ bool Particles::has(Field f) const {
     case Field::thermal: return e.capacity() > 0;
     case Field::bonds: return bonds.capacity() > 0;
     case Field::bond_phase: return bond_phase.capacity() > 0;
+    case Field::curvature: return curvature.capacity() > 0;
   }
   return false;
 }
@@ -42,6 +43,7 @@ const char* field_name(Field f) {
     case Field::thermal: return "thermal (e, de, T, hold_T)";
     case Field::bonds: return "bonds";
     case Field::bond_phase: return "bond_phase";
+    case Field::curvature: return "curvature (kappa)";
   }
   return "?";
 }
@@ -87,6 +89,7 @@ void Particles::allocate(Field f) {
       break;
     case Field::bonds: alloc(bonds, n, BondList{}); break;
     case Field::bond_phase: alloc(bond_phase, n, Phase::fluid); break;
+    case Field::curvature: alloc(curvature, n, 0.0); break;
   }
 }
 

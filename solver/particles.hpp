@@ -31,6 +31,7 @@ enum class Field {
   thermal,        // specific energy e, its rate de, temperature T, held-temperature marks
   bonds,          // bond lists (partner ids and rest lengths)
   bond_phase,     // the phase each particle's bonds were last updated for (what froze or melted)
+  curvature,      // kappa, the free surface's curvature (surface_tension)
 };
 
 // The field's name in declarations and help texts.
@@ -89,6 +90,7 @@ struct Particles {
   std::vector<std::uint8_t> hold_T;  // 1: energy held fixed (a fixed-temperature boundary)
   std::vector<BondList> bonds;
   std::vector<Phase> bond_phase;
+  std::vector<double> curvature;
 
   std::size_t size() const { return x.size(); }
   bool has(Field f) const;
@@ -104,7 +106,7 @@ struct Particles {
     visit("surface", surface); visit("coordination", coordination); visit("shift", shift);
     visit("chi", chi); visit("rk", rk); visit("rk_fallback", rk_fallback);
     visit("e", e); visit("de", de); visit("T", T); visit("hold_T", hold_T); visit("bonds", bonds);
-    visit("bond_phase", bond_phase);
+    visit("bond_phase", bond_phase); visit("curvature", curvature);
   }
 
   // Visits the fields that pack() selects, as (vector&).
@@ -132,7 +134,7 @@ struct Particles {
     visit(Field::coordination, coordination); visit(Field::shifting, shift); visit(Field::interface, chi);
     visit(Field::rk, rk); visit(Field::rk, rk_fallback);
     visit(Field::thermal, e); visit(Field::thermal, de); visit(Field::thermal, T); visit(Field::thermal, hold_T);
-    visit(Field::bonds, bonds); visit(Field::bond_phase, bond_phase);
+    visit(Field::bonds, bonds); visit(Field::bond_phase, bond_phase); visit(Field::curvature, curvature);
   }
 
   // Appends one owned particle with core fields set; optional fields get zero/default values.

@@ -1,0 +1,249 @@
+// Surface tension on free surfaces (physics/surface_tension.hpp says the method).
+#include "physics/surface_tension.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "physics/material.hpp"
+#include "physics/registry.hpp"
+#include "solver/comm.hpp"
+#include "solver/dim.hpp"
+#include "solver/kernel_gradient.hpp"
+#include "solver/loops.hpp"
+
+namespace rheo {
+
+namespace {
+
+// A principal curvature k of the centres' surface, moved out by `offset` along the normal: the
+// parallel surface's k / (1 + k offset). (1 + k offset <= 0 would be a surface folded within half
+// a spacing, a radius below it; the fit's k is kept there.)
+double parallel(double k, double offset) {
+  const double d = 1.0 + k * offset;
+  return d > 0.5 ? k / d : k;
+}
+
+bool surface_fluid(const Particles& p, std::size_t j) {
+  return p.surface[j] == SurfaceClass::surface && p.phase[j] == Phase::fluid;
+}
+
+}  // namespace
+
+double graph_curvature_2d(double b, double c, double offset) {
+  // The curvature of h(s) = a + b s + c s^2 / 2 at s = 0, -h'' / (1 + h'^2)^(3/2).
+  const double k = -c / std::pow(1.0 + b * b, 1.5);
+  return parallel(k, offset);
+}
+
+double graph_curvature_3d(double b1, double b2, double c11, double c12, double c22, double offset) {
+  // Twice the mean curvature of a graph h(s1, s2) at 0 (e.g. do Carmo 1976, section 3-3):
+  // -[(1 + h2^2) h11 - 2 h1 h2 h12 + (1 + h1^2) h22] / (1 + h1^2 + h2^2)^(3/2). Its principal
+  // curvatures are those of -C (to first order in the slope), scaled to that sum, and each is
+  // moved out to the parallel surface.
+  const double sum = -((1.0 + b2 * b2) * c11 - 2.0 * b1 * b2 * c12 + (1.0 + b1 * b1) * c22) /
+                     std::pow(1.0 + b1 * b1 + b2 * b2, 1.5);
+  const double mean = -0.5 * (c11 + c22), half_gap = std::sqrt(0.25 * (c11 - c22) * (c11 - c22) + c12 * c12);
+  double k1 = mean + half_gap, k2 = mean - half_gap;
+  if (k1 + k2 != 0.0) {
+    const double scale = sum / (k1 + k2);
+    k1 *= scale;
+    k2 *= scale;
+  }
+  return parallel(k1, offset) + parallel(k2, offset);
+}
+
+double capillary_dt(double c_st, double rho, double dx, double sigma) {
+  return c_st * std::sqrt(rho * dx * dx * dx / (2.0 * M_PI * sigma));
+}
+
+void SurfaceTension::allocate(Particles& p) const { p.allocate(Field::curvature); }
+
+bool SurfaceTension::acted_on(const Particles& p, std::size_t i) const {
+  if (p.phase[i] != Phase::fluid || p.motion[i] != Motion::free) return false;
+  if (p.surface[i] != SurfaceClass::surface && p.surface[i] != SurfaceClass::layer) return false;
+  return picks(s_.materials, p.material[i]);
+}
+
+// The curvature at every owned fluid surface particle from a weighted least-squares fit of its
+// surface neighbours' heights above its tangent plane (0 where the fit is degenerate).
+template <int D>
+void SurfaceTension::fit_curvatures(State& st) {
+  using V = VecD<D>;
+  constexpr int K = D == 2 ? 3 : 6;  // 1, s, s^2/2 | 1, s1, s2, s1^2/2, s1 s2, s2^2/2
+  using Basis = Eigen::Matrix<double, K, 1>;
+  Particles& p = st.p;
+  const auto kv = KernelGradient::plain_kernel(st.kernel, st.neighbors);
+  const double H = st.kernel.support();
+  auto basis = [](const Eigen::Matrix<double, D - 1, 1>& s) {
+    Basis f;
+    if constexpr (D == 2) {
+      f << 1.0, s[0], 0.5 * s[0] * s[0];
+    } else {
+      f << 1.0, s[0], s[1], 0.5 * s[0] * s[0], s[0] * s[1], 0.5 * s[1] * s[1];
+    }
+    return f;
+  };
+  for_each_owned(p, [&](std::size_t i) {
+    p.curvature[i] = 0.0;
+    if (!surface_fluid(p, i)) return;
+    const V n = head<D>(p.normal[i]);
+    if (n.squaredNorm() == 0.0) return;
+    // Tangent frame: columns orthonormal, orthogonal to n.
+    Eigen::Matrix<double, D, D - 1> T;
+    if constexpr (D == 2) {
+      T << -n[1], n[0];
+    } else {
+      const V e = std::abs(n[0]) < 0.9 ? V(1.0, 0.0, 0.0) : V(0.0, 1.0, 0.0);
+      const V t1 = n.cross(e).normalized();
+      T.col(0) = t1;
+      T.col(1) = n.cross(t1);
+    }
+    // Lengths in units of the support radius, for the conditioning test.
+    const Basis f0 = basis(Eigen::Matrix<double, D - 1, 1>::Zero());
+    Eigen::Matrix<double, K, K> M = st.kernel.W0() * f0 * f0.transpose();
+    Basis rhs = Basis::Zero();
+    int points = 1;
+    const V xi = head<D>(p.x[i]);
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+      const std::uint32_t j = st.neighbors.j(i, q);
+      if (!surface_fluid(p, j) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
+      const V d = head<D>(p.x[j]) - xi;
+      const double w = kv.value(q, d.squaredNorm());
+      const Basis f = basis(T.transpose() * d / H);
+      M += w * f * f.transpose();
+      rhs += w * (n.dot(d) / H) * f;
+      ++points;
+    }
+    if (points < K) return;
+    const Eigen::LDLT<Eigen::Matrix<double, K, K>> ldlt(M);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-9)) return;
+    const Basis c = ldlt.solve(rhs);
+    const double offset = 0.5 * std::pow(st.volume(i), 1.0 / D);
+    if constexpr (D == 2) {
+      p.curvature[i] = graph_curvature_2d(c[1], c[2] / H, offset);
+    } else {
+      p.curvature[i] = graph_curvature_3d(c[1], c[2], c[3] / H, c[4] / H, c[5] / H, offset);
+    }
+  });
+}
+
+void SurfaceTension::pre_force(State& st) {
+  dispatch_dim(st.dim(), [&](auto d) { fit_curvatures<decltype(d)::value>(st); });
+}
+
+// F_i = 2 sigma kappa_i V_i g_i on the particles acted on, kappa_i the kernel-weighted mean of
+// the fitted curvatures of the surface particles around i that face its way (i included).
+template <int D>
+void SurfaceTension::apply_forces(State& st) {
+  using V = VecD<D>;
+  Particles& p = st.p;
+  const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
+  const double w0 = st.kernel.W0();
+  area_.assign(p.n_local, 0.0);
+  kappa_.assign(p.n_local, 0.0);
+  for_each_owned(p, [&](std::size_t i) {
+    if (!acted_on(p, i)) return;
+    const V xi = head<D>(p.x[i]), n = head<D>(p.normal[i]);
+    V g = V::Zero();
+    const bool own = surface_fluid(p, i);
+    double wk = own ? w0 * p.curvature[i] : 0.0, w = own ? w0 : 0.0;
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+      const std::uint32_t j = st.neighbors.j(i, q);
+      const V xij = xi - head<D>(p.x[j]);
+      const double r2 = xij.squaredNorm();
+      g += st.volume(j) * grad.factor(q, r2) * xij;
+      if (!surface_fluid(p, j) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
+      const double wj = grad.value(q, r2);
+      wk += wj * p.curvature[j];
+      w += wj;
+    }
+    if (w <= 0.0) return;
+    const double Vi = st.volume(i), kappa = wk / w;
+    const V F = 2.0 * s_.sigma * kappa * Vi * g;
+    for (int a = 0; a < D; ++a) p.a[i][a] += F[a] / p.m[i];
+    area_[i] = 2.0 * Vi * g.norm();
+    kappa_[i] = kappa;
+  });
+  // The frames show the curvature the force used (0 where none acted).
+  std::copy(kappa_.begin(), kappa_.end(), p.curvature.begin());
+}
+
+void SurfaceTension::force(State& st) {
+  dispatch_dim(st.dim(), [&](auto d) { apply_forces<decltype(d)::value>(st); });
+}
+
+void SurfaceTension::dt_bounds(const State& st, std::vector<DtBound>& b) const {
+  const Particles& p = st.p;
+  double bound = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < std::min(p.n_local, area_.size()); ++i) {
+    if (area_[i] <= 0.0) continue;
+    const double V = st.volume(i);
+    bound = std::min(bound, capillary_dt(s_.c_st, p.m[i] / V, std::pow(V, 1.0 / p.dim), s_.sigma));
+  }
+  b.push_back({"surface_tension", st.comm->min(bound)});
+}
+
+void SurfaceTension::diagnostics(const State& st, std::vector<double>& d) const {
+  ExactSum area, weighted;
+  for (std::size_t i = 0; i < std::min(st.p.n_local, area_.size()); ++i) {
+    area += area_[i];
+    weighted += area_[i] * kappa_[i];
+  }
+  const double A = st.comm->sum(area), Ak = st.comm->sum(weighted);
+  d.push_back(s_.sigma * A);
+  d.push_back(A > 0.0 ? Ak / A : 0.0);
+}
+
+// ---- declaration -------------------------------------------------------------------------
+EffectSpec surface_tension_spec() {
+  EffectSpec s;
+  s.name = "surface_tension";
+  s.summary = "Surface tension on the free surface of chosen fluids: the continuum surface force `2 sigma kappa_i "
+              "V_i sum_j V_j grad W_ij` on surface and layer particles, with the curvature of a local fit of the "
+              "surface particles; see [surface tension](#surface-tension).";
+  s.options = {required_number("sigma", "energy/length^(dim-1)",
+                               "Surface tension coefficient, energy per area: force/length in 3D, force in 2D.")
+                   .above(0),
+               materials_option("materials", "Materials whose free surface is under tension."),
+               number_option("c_st", "dimensionless", "0.25",
+                             "Time-step bound `c_st sqrt(rho dx^3 / (2 pi sigma))` (capillary waves), `dx = V^(1/d)`.")
+                   .above(0)
+                   .at_most(1)};
+  s.stages = kPreForce | kForce;
+  s.allocates = {Field::curvature};
+  s.reads_from_neighbours = {Field::surface, Field::curvature};
+  s.pair_sums = true;
+  s.dt_bounds = {"surface_tension"};
+  s.columns = {{"surface_energy", "mass length^2/time^2",
+                "sigma times the free-surface area the effect sees (sum of A_i over the particles it acts on)"},
+               {"mean_curvature", "1/length", "area-weighted mean curvature kappa of the particles it acts on"}};
+  s.rules = {{"`surface_tension` without `surface`", "`effects.surface_tension`",
+              "needs effect 'surface' to find the free surface (its particles and normals)"},
+             {"`surface_tension` without `pressure`", "`effects.surface_tension`",
+              "needs effect 'pressure': the fluid's pressure is what balances the tension"},
+             {"`surface_tension`, and no free fluid body of its materials", "`effects.surface_tension`",
+              "no free fluid body of its materials: there is no free surface to act on"}};
+  s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
+    if (!sc.has("surface"))
+      r.add("effects.surface_tension", "needs effect 'surface' to find the free surface (its particles and normals)");
+    if (!sc.has("pressure"))
+      r.add("effects.surface_tension", "needs effect 'pressure': the fluid's pressure is what balances the tension");
+    const std::vector<int>& chosen = o.at("materials").materials;
+    const bool any = std::any_of(sc.bodies.begin(), sc.bodies.end(), [&](const BodyFacts& b) {
+      return b.motion == Motion::free && b.phase == Phase::fluid && picks(chosen, b.material);
+    });
+    if (!any) r.add("effects.surface_tension", "no free fluid body of its materials: there is no free surface to act on");
+  };
+  s.create = [](const SceneFacts&, const OptionValues* o, const std::vector<int>&) {
+    SurfaceTensionSettings set;
+    set.sigma = o->number("sigma");
+    set.c_st = o->number("c_st");
+    set.materials = o->at("materials").materials;
+    return std::make_unique<SurfaceTension>(set);
+  };
+  return s;
+}
+
+}  // namespace rheo

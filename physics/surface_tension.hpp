@@ -1,0 +1,72 @@
+#pragma once
+// Surface tension on free surfaces: the continuum surface force (Brackbill, Kothe & Zemach
+// 1992; in SPH Morris 2000) on the free-surface area of `surface_heat`, with the curvature of a
+// local least-squares fit of the surface particles.
+//
+// The force on a free fluid particle i of the chosen materials that `surface` classes as surface
+// or layer is
+//   F_i = sigma kappa_i A_i (-n_i) = 2 sigma kappa_i V_i g_i,   g_i = sum_j V_j grad W_ij,
+// with A_i = 2 V_i |g_i| the area i represents (as in SurfaceHeat) and n_i = -g_i / |g_i| the
+// outward normal (`surface`'s normal). The pressure force of a uniform pressure P on the same
+// particle is -V_i sum_j V_j (P + P) grad W_ij = -2 P V_i g_i, so each particle is in balance
+// where P = sigma kappa_i: the Laplace pressure, with kappa_i the curvature (the sum of the
+// principal curvatures, positive for a convex drop) of the surface near i.
+//
+// kappa: at each surface particle, a weighted least-squares fit (weights W_ij) of the heights of
+// its surface neighbours above the tangent plane of n_i, h(s) = a + b.s + s.C.s / 2, gives the
+// curvature of the graph at s = 0 (parabola in 2D, quadric in 3D; the height-function estimate
+// of e.g. Cummins, Francois & Kothe 2005, here on the particles). The particles' centres lie
+// about half a spacing inside the surface a fluid of their volume fills, so each principal
+// curvature k is moved out to that parallel surface, k / (1 + k dx / 2), dx = V_i^(1/d). Every
+// particle then takes the kernel-weighted mean of the surface particles' kappa around it
+// (itself included when it is one): this smooths the lattice noise of single fits and gives
+// the layer particles, which carry about half of the area, the curvature of the surface above
+// them rather than that of their own level set.
+#include <vector>
+
+#include "solver/effect.hpp"
+
+namespace rheo {
+
+struct SurfaceTensionSettings {
+  double sigma = 0.0;  // energy per area: force/length (3D), force (2D)
+  double c_st = 0.25;  // dt bound: c_st sqrt(rho dx^3 / (2 pi sigma))
+  std::vector<int> materials;  // empty: every material
+};
+
+// The curvature of the fitted surface graph at s = 0 from its slope b and Hessian C in the
+// tangent frame (2D: b, C scalars, 3D: 2-vectors and a 2 x 2 matrix), moved out by `offset`
+// along the normal to the parallel surface. Positive for a surface that curves away from its
+// normal (a convex drop).
+double graph_curvature_2d(double b, double c, double offset);
+double graph_curvature_3d(double b1, double b2, double c11, double c12, double c22, double offset);
+
+// The time-step bound of capillary waves (Brackbill et al. 1992, Morris 2000):
+// c_st sqrt(rho dx^3 / (2 pi sigma)).
+double capillary_dt(double c_st, double rho, double dx, double sigma);
+
+class SurfaceTension final : public Effect {
+ public:
+  explicit SurfaceTension(SurfaceTensionSettings s) : s_(std::move(s)) {}
+  std::string name() const override { return "surface_tension"; }
+  unsigned stages() const override { return kPreForce | kForce; }
+  bool reads_fixed_solid_rows(bool) const override { return false; }
+  void allocate(Particles& p) const override;
+  void pre_force(State& st) override;
+  void force(State& st) override;
+  void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
+  void diagnostics(const State& st, std::vector<double>& d) const override;
+
+ private:
+  template <int D>
+  void fit_curvatures(State& st);
+  template <int D>
+  void apply_forces(State& st);
+  bool acted_on(const Particles& p, std::size_t i) const;
+  SurfaceTensionSettings s_;
+  // Of the owned particles at the last force pass: the area A_i and the curvature used (0 where
+  // no force acted).
+  std::vector<double> area_, kappa_;
+};
+
+}  // namespace rheo
