@@ -121,11 +121,12 @@ void SurfaceTension::fit_curvatures(State& st) {
     if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-9)) return;
     const Basis c = ldlt.solve(rhs);
     const double offset = 0.5 * std::pow(st.volume(i), 1.0 / D);
-    if constexpr (D == 2) {
-      p.curvature[i] = graph_curvature_2d(c[1], c[2] / H, offset);
-    } else {
-      p.curvature[i] = graph_curvature_3d(c[1], c[2], c[3] / H, c[4] / H, c[5] / H, offset);
-    }
+    const double k = D == 2 ? graph_curvature_2d(c[1], c[2] / H, offset)
+                            : graph_curvature_3d(c[1], c[2], c[3] / H, c[4] / H, c[5] / H, offset);
+    // No radius below half the support can be resolved: a sharper fit is noise (a particle out
+    // of line), and is clipped so that it cannot kick its neighbours.
+    const double sharpest = 2.0 * (D - 1) / H;
+    p.curvature[i] = std::clamp(k, -sharpest, sharpest);
   });
 }
 

@@ -48,25 +48,25 @@ TEST(SurfaceTension, CapillaryTimeStep) {
 // The laplace_drop scene (radius 20, sigma 1) with the particles moved onto rings r = 19.5,
 // 18.5, ... about the centre, each ring's points one spacing apart: a circle of particles
 // with the free surface at R = 20 (half a spacing beyond the outer ring). The particles left over
-// fill the middle (far from the surface). At rest density and rest, so only the tension acts.
+// are put in a row well outside the drop, one support apart: splash particles, which the
+// tension leaves alone. At rest density and rest, so only the tension acts.
 std::unique_ptr<Simulation> ring_drop(double R) {
+  const std::string half = std::to_string(1.5 * R);
   const Scene sc = load_scene(test::config("laplace_drop.yaml"),
-                              {"bodies.0.shape={type: disc, center: [0, 0], radius: " + std::to_string(R) + "}"});
+                              {"bodies.0.shape={type: disc, center: [0, 0], radius: " + std::to_string(R) + "}",
+                               "domain.lo=[-" + half + ", -" + half + "]", "domain.hi=[" + half + ", " + half + "]"});
   auto sim = make_simulation(sc);
   Particles& p = sim->state().p;
   std::size_t k = 0;
-  for (double r = R - 0.5; r > 2.0; r -= 1.0) {
+  for (double r = R - 0.5; r > 0.0; r -= 1.0) {
     const int n = static_cast<int>(std::lround(2.0 * M_PI * r));
     for (int q = 0; q < n && k < p.n_local; ++q, ++k) {
       const double phi = 2.0 * M_PI * (q + 0.5 * (std::lround(r) % 2)) / n;
       p.x[k] = Vec(r * std::cos(phi), r * std::sin(phi), 0.0);
     }
   }
-  for (std::size_t left = 0; k < p.n_local; ++k, ++left) {
-    const double phi = 2.0 * M_PI * static_cast<double>(left) / 8.0;
-    const double r = left < 8 ? 1.0 : left < 9 ? 0.0 : 1.0 + 0.1 * static_cast<double>(left);
-    p.x[k] = Vec(r * std::cos(phi), r * std::sin(phi), 0.0);
-  }
+  for (std::size_t left = 0; k < p.n_local; ++k, ++left)
+    p.x[k] = Vec(-1.4 * R + 3.5 * static_cast<double>(left), -1.4 * R, 0.0);
   sim->setup();
   return sim;
 }
@@ -118,8 +118,9 @@ TEST(SurfaceTension, FlatSurfaceHasNoCurvatureAndNoForce) {
   EXPECT_LT(worst_a, 1e-12);
 }
 
-// The force on a lattice disc adds up to zero (the lattice's symmetry), and on the rings to a
-// small fraction of the forces' magnitudes: the tension pushes no drop along.
+// The force on a lattice disc and on the rings adds up to zero (their symmetry): the tension
+// pushes no symmetric drop along. (It is not zero by construction: sum_i kappa_i V_i g_i vanishes
+// for uniform kappa only; see configs/README.md.)
 TEST(SurfaceTension, ForceOnADropSumsToZero) {
   const Scene sc = load_scene(test::config("laplace_drop.yaml"));
   auto lattice = make_simulation(sc);
@@ -133,8 +134,8 @@ TEST(SurfaceTension, ForceOnADropSumsToZero) {
       magnitude += p.m[i] * p.a[i].norm();
     }
     std::printf("net force / sum of |F| = %.3g (sum of |F| = %.4g)\n", total.norm() / magnitude, magnitude);
-    EXPECT_GT(magnitude, 10.0);
-    EXPECT_LT(total.norm(), 1e-3 * magnitude);
+    EXPECT_GT(magnitude, 2.0 * M_PI * 0.9);  // about the Laplace pressure times the perimeter
+    EXPECT_LT(total.norm(), 1e-8 * magnitude);
   }
 }
 
