@@ -67,16 +67,25 @@ bool SurfaceTension::acted_on(const Particles& p, std::size_t i) const {
 }
 
 // The curvature at every owned fluid surface particle from a weighted least-squares fit of its
-// surface neighbours' heights above its tangent plane (0 where the fit is degenerate).
+// surface neighbours' heights above its tangent plane; NaN where there is none: a degenerate fit,
+// or a surface particle with another one more than a quarter spacing above it within 1.5
+// spacings along the surface (it is not on the outer sheet: `surface` classes a particle just
+// under the outer row as surface when its divr dips under the threshold). Points that miss the
+// first fit by more than a quarter spacing (such buried particles) are left out of a second.
 template <int D>
 void SurfaceTension::fit_curvatures(State& st) {
   using V = VecD<D>;
+  using S = Eigen::Matrix<double, D - 1, 1>;
   constexpr int K = D == 2 ? 3 : 6;  // 1, s, s^2/2 | 1, s1, s2, s1^2/2, s1 s2, s2^2/2
   using Basis = Eigen::Matrix<double, K, 1>;
+  struct Point {
+    S s;  // tangential offset / H
+    double h, w;  // height / H, weight
+  };
   Particles& p = st.p;
   const auto kv = KernelGradient::plain_kernel(st.kernel, st.neighbors);
-  const double H = st.kernel.support();
-  auto basis = [](const Eigen::Matrix<double, D - 1, 1>& s) {
+  const double H = st.kernel.support(), nan = std::numeric_limits<double>::quiet_NaN();
+  auto basis = [](const S& s) {
     Basis f;
     if constexpr (D == 2) {
       f << 1.0, s[0], 0.5 * s[0] * s[0];
@@ -85,12 +94,26 @@ void SurfaceTension::fit_curvatures(State& st) {
     }
     return f;
   };
-  for_each_owned(p, [&](std::size_t i) {
-    p.curvature[i] = 0.0;
-    if (!surface_fluid(p, i)) return;
-    const V n = head<D>(p.normal[i]);
-    if (n.squaredNorm() == 0.0) return;
-    // Tangent frame: columns orthonormal, orthogonal to n.
+  // The fit's coefficients over the points within `tolerance` of `previous` (all if null).
+  auto fit = [&](const std::vector<Point>& pts, const Basis* previous, double tolerance, Basis* c) {
+    Eigen::Matrix<double, K, K> M = Eigen::Matrix<double, K, K>::Zero();
+    Basis rhs = Basis::Zero();
+    int used = 0;
+    for (const Point& q : pts) {
+      const Basis f = basis(q.s);
+      if (previous && std::abs(previous->dot(f) - q.h) > tolerance) continue;
+      M += q.w * f * f.transpose();
+      rhs += q.w * q.h * f;
+      ++used;
+    }
+    if (used < K) return false;
+    const Eigen::LDLT<Eigen::Matrix<double, K, K>> ldlt(M);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-9)) return false;
+    *c = ldlt.solve(rhs);
+    return true;
+  };
+  // The tangent frame of particle i: columns orthonormal, orthogonal to its normal n.
+  auto frame = [](const V& n) {
     Eigen::Matrix<double, D, D - 1> T;
     if constexpr (D == 2) {
       T << -n[1], n[0];
@@ -100,34 +123,56 @@ void SurfaceTension::fit_curvatures(State& st) {
       T.col(0) = t1;
       T.col(1) = n.cross(t1);
     }
-    // Lengths in units of the support radius, for the conditioning test.
-    const Basis f0 = basis(Eigen::Matrix<double, D - 1, 1>::Zero());
-    Eigen::Matrix<double, K, K> M = st.kernel.W0() * f0 * f0.transpose();
-    Basis rhs = Basis::Zero();
-    int points = 1;
-    const V xi = head<D>(p.x[i]);
+    return T;
+  };
+  auto fits = [&](std::size_t i) { return surface_fluid(p, i) && head<D>(p.normal[i]).squaredNorm() > 0.0; };
+  const double inf = std::numeric_limits<double>::infinity();
+  // First pass: mark the buried surface particles (curvature +inf), the others 0.
+  for_each_owned(p, [&](std::size_t i) {
+    p.curvature[i] = nan;
+    if (!fits(i)) return;
+    const V n = head<D>(p.normal[i]), xi = head<D>(p.x[i]);
+    const auto T = frame(n);
+    const double dx = std::pow(st.volume(i), 1.0 / D);
+    p.curvature[i] = 0.0;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors.j(i, q);
       if (!surface_fluid(p, j) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
       const V d = head<D>(p.x[j]) - xi;
-      const double w = kv.value(q, d.squaredNorm());
-      const Basis f = basis(T.transpose() * d / H);
-      M += w * f * f.transpose();
-      rhs += w * (n.dot(d) / H) * f;
-      ++points;
+      if (n.dot(d) > 0.25 * dx && (T.transpose() * d).norm() < 1.5 * dx) {
+        p.curvature[i] = inf;
+        return;
+      }
     }
-    if (points < K) return;
-    const Eigen::LDLT<Eigen::Matrix<double, K, K>> ldlt(M);
-    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-9)) return;
-    const Basis c = ldlt.solve(rhs);
-    const double offset = 0.5 * std::pow(st.volume(i), 1.0 / D);
+  });
+  st.halo.refresh(p);
+  // Second pass: fit the surface particles that are not buried, over those that are not.
+  fitted_.assign(p.n_local, nan);
+  static thread_local std::vector<Point> pts;
+  for_each_owned(p, [&](std::size_t i) {
+    if (!std::isfinite(p.curvature[i])) return;
+    const V n = head<D>(p.normal[i]), xi = head<D>(p.x[i]);
+    const auto T = frame(n);
+    const double dx = std::pow(st.volume(i), 1.0 / D), quarter = 0.25 * dx / H;
+    // Lengths in units of the support radius, for the conditioning test.
+    pts.assign(1, Point{S::Zero(), 0.0, st.kernel.W0()});
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+      const std::uint32_t j = st.neighbors.j(i, q);
+      if (!surface_fluid(p, j) || !std::isfinite(p.curvature[j]) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
+      const V d = head<D>(p.x[j]) - xi;
+      pts.push_back(Point{S(T.transpose() * d / H), n.dot(d) / H, kv.value(q, d.squaredNorm())});
+    }
+    Basis first, c;
+    if (!fit(pts, nullptr, 0.0, &first) || !fit(pts, &first, quarter, &c)) return;
+    const double offset = 0.5 * dx;
     const double k = D == 2 ? graph_curvature_2d(c[1], c[2] / H, offset)
                             : graph_curvature_3d(c[1], c[2], c[3] / H, c[4] / H, c[5] / H, offset);
     // No radius below half the support can be resolved: a sharper fit is noise (a particle out
     // of line), and is clipped so that it cannot kick its neighbours.
     const double sharpest = 2.0 * (D - 1) / H;
-    p.curvature[i] = std::clamp(k, -sharpest, sharpest);
+    fitted_[i] = std::clamp(k, -sharpest, sharpest);
   });
+  std::copy(fitted_.begin(), fitted_.end(), p.curvature.begin());
 }
 
 void SurfaceTension::pre_force(State& st) {
@@ -135,7 +180,8 @@ void SurfaceTension::pre_force(State& st) {
 }
 
 // F_i = 2 sigma kappa_i V_i g_i on the particles acted on, kappa_i the kernel-weighted mean of
-// the fitted curvatures of the surface particles around i that face its way (i included).
+// the fitted curvatures of the surface particles around i that face its way (i included), none
+// where no such particle has a fit.
 template <int D>
 void SurfaceTension::apply_forces(State& st) {
   using V = VecD<D>;
@@ -148,14 +194,14 @@ void SurfaceTension::apply_forces(State& st) {
     if (!acted_on(p, i)) return;
     const V xi = head<D>(p.x[i]), n = head<D>(p.normal[i]);
     V g = V::Zero();
-    const bool own = surface_fluid(p, i);
+    const bool own = surface_fluid(p, i) && std::isfinite(p.curvature[i]);
     double wk = own ? w0 * p.curvature[i] : 0.0, w = own ? w0 : 0.0;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors.j(i, q);
       const V xij = xi - head<D>(p.x[j]);
       const double r2 = xij.squaredNorm();
       g += st.volume(j) * grad.factor(q, r2) * xij;
-      if (!surface_fluid(p, j) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
+      if (!surface_fluid(p, j) || !std::isfinite(p.curvature[j]) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
       const double wj = grad.value(q, r2);
       wk += wj * p.curvature[j];
       w += wj;

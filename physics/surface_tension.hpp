@@ -67,6 +67,7 @@ class SurfaceTension final : public Effect {
   // Of the owned particles at the last force pass: the area A_i and the curvature used (0 where
   // no force acted).
   std::vector<double> area_, kappa_;
+  std::vector<double> fitted_;  // this step's fits, before they replace the buried marks
 };
 
 }  // namespace rheo

@@ -69,7 +69,7 @@ TEST(SurfaceTensionValidation, StaticDropHasTheLaplacePressure) {
   struct Case {
     double radius, settle, end;
   };
-  for (const Case& c : {Case{20.0, 150.0, 250.0}, Case{40.0, 300.0, 400.0}}) {
+  for (const Case& c : {Case{20.0, 400.0, 600.0}, Case{40.0, 500.0, 700.0}}) {
     const DropFigures f = static_drop(c.radius, c.settle, c.end);
     std::printf("static drop, %g spacings (%g particles, R = %.3f at the end): interior pressure %+.2f %% of "
                 "sigma/R over t in [%g, %g]; Ca = mu u_max / sigma = %.2e\n",
