@@ -76,7 +76,7 @@ EffectSpec surface_spec() {
   EffectSpec s;
   s.name = "surface";
   s.summary = "Free-surface detection: classes each particle as bulk, layer, surface or splash, and computes "
-              "`divr`, a normal and the neighbour count. It adds no force; `shifting` uses its result.";
+              "`divr`, a normal and the neighbour count. It adds no force; `shifting`, `surface_heat` and `surface_tension` use its result.";
   OptionSpec threshold = number_option("divr_threshold", "", "",
                                        "A particle with divergence of position below this is a surface particle.");
   threshold.default_doc = "1.5 in 2D, 2.5 in 3D";

@@ -29,6 +29,21 @@ bool surface_fluid(const Particles& p, std::size_t j) {
   return p.surface[j] == SurfaceClass::surface && p.phase[j] == Phase::fluid;
 }
 
+// A tangent frame of the unit normal n: D - 1 orthonormal columns orthogonal to it.
+template <int D>
+Eigen::Matrix<double, D, D - 1> tangent_frame(const VecD<D>& n) {
+  Eigen::Matrix<double, D, D - 1> T;
+  if constexpr (D == 2) {
+    T << -n[1], n[0];
+  } else {
+    const VecD<D> e = std::abs(n[0]) < 0.9 ? VecD<D>(1.0, 0.0, 0.0) : VecD<D>(0.0, 1.0, 0.0);
+    const VecD<D> t1 = n.cross(e).normalized();
+    T.col(0) = t1;
+    T.col(1) = n.cross(t1);
+  }
+  return T;
+}
+
 }  // namespace
 
 double graph_curvature_2d(double b, double c, double offset) {
@@ -66,12 +81,39 @@ bool SurfaceTension::acted_on(const Particles& p, std::size_t i) const {
   return picks(s_.materials, p.material[i]);
 }
 
-// The curvature at every owned fluid surface particle from a weighted least-squares fit of its
-// surface neighbours' heights above its tangent plane; NaN where there is none: a degenerate fit,
-// or a surface particle with another one more than a quarter spacing above it within 1.5
-// spacings along the surface (it is not on the outer sheet: `surface` classes a particle just
-// under the outer row as surface when its divr dips under the threshold). Points that miss the
-// first fit by more than a quarter spacing (such buried particles) are left out of a second.
+// Marks each owned fluid surface particle with a normal 0 in `curvature`, or +inf where it is
+// buried: another surface particle lies more than a quarter spacing above it within 1.5 spacings
+// along the surface, so it is not on the outer sheet (`surface` classes a particle just under the
+// outer row as surface when its divr dips under the threshold). NaN elsewhere.
+template <int D>
+void SurfaceTension::mark_buried(State& st) {
+  using V = VecD<D>;
+  Particles& p = st.p;
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  auto fits = [&](std::size_t i) { return surface_fluid(p, i) && head<D>(p.normal[i]).squaredNorm() > 0.0; };
+  for_each_owned(p, [&](std::size_t i) {
+    p.curvature[i] = nan;
+    if (!fits(i)) return;
+    const V n = head<D>(p.normal[i]), xi = head<D>(p.x[i]);
+    const auto T = tangent_frame<D>(n);
+    const double dx = std::pow(st.volume(i), 1.0 / D);
+    p.curvature[i] = 0.0;
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+      const std::uint32_t j = st.neighbors.j(i, q);
+      if (!surface_fluid(p, j) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
+      const V d = head<D>(p.x[j]) - xi;
+      if (n.dot(d) > 0.25 * dx && (T.transpose() * d).norm() < 1.5 * dx) {
+        p.curvature[i] = inf;
+        return;
+      }
+    }
+  });
+}
+
+// The curvature at every owned fluid surface particle that is not buried (mark_buried) from a
+// weighted least-squares fit (weights W_ij) of the heights of its surface neighbours that are not
+// buried above its tangent plane; NaN where there is none (a degenerate fit, a buried particle).
+// Points that miss the first fit by more than a quarter spacing are left out of a second.
 template <int D>
 void SurfaceTension::fit_curvatures(State& st) {
   using V = VecD<D>;
@@ -112,47 +154,12 @@ void SurfaceTension::fit_curvatures(State& st) {
     *c = ldlt.solve(rhs);
     return true;
   };
-  // The tangent frame of particle i: columns orthonormal, orthogonal to its normal n.
-  auto frame = [](const V& n) {
-    Eigen::Matrix<double, D, D - 1> T;
-    if constexpr (D == 2) {
-      T << -n[1], n[0];
-    } else {
-      const V e = std::abs(n[0]) < 0.9 ? V(1.0, 0.0, 0.0) : V(0.0, 1.0, 0.0);
-      const V t1 = n.cross(e).normalized();
-      T.col(0) = t1;
-      T.col(1) = n.cross(t1);
-    }
-    return T;
-  };
-  auto fits = [&](std::size_t i) { return surface_fluid(p, i) && head<D>(p.normal[i]).squaredNorm() > 0.0; };
-  const double inf = std::numeric_limits<double>::infinity();
-  // First pass: mark the buried surface particles (curvature +inf), the others 0.
-  for_each_owned(p, [&](std::size_t i) {
-    p.curvature[i] = nan;
-    if (!fits(i)) return;
-    const V n = head<D>(p.normal[i]), xi = head<D>(p.x[i]);
-    const auto T = frame(n);
-    const double dx = std::pow(st.volume(i), 1.0 / D);
-    p.curvature[i] = 0.0;
-    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
-      const std::uint32_t j = st.neighbors.j(i, q);
-      if (!surface_fluid(p, j) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
-      const V d = head<D>(p.x[j]) - xi;
-      if (n.dot(d) > 0.25 * dx && (T.transpose() * d).norm() < 1.5 * dx) {
-        p.curvature[i] = inf;
-        return;
-      }
-    }
-  });
-  st.halo.refresh(p);
-  // Second pass: fit the surface particles that are not buried, over those that are not.
   fitted_.assign(p.n_local, nan);
   static thread_local std::vector<Point> pts;
   for_each_owned(p, [&](std::size_t i) {
     if (!std::isfinite(p.curvature[i])) return;
     const V n = head<D>(p.normal[i]), xi = head<D>(p.x[i]);
-    const auto T = frame(n);
+    const auto T = tangent_frame<D>(n);
     const double dx = std::pow(st.volume(i), 1.0 / D), quarter = 0.25 * dx / H;
     // Lengths in units of the support radius, for the conditioning test.
     pts.assign(1, Point{S::Zero(), 0.0, st.kernel.W0()});
@@ -176,7 +183,11 @@ void SurfaceTension::fit_curvatures(State& st) {
 }
 
 void SurfaceTension::pre_force(State& st) {
-  dispatch_dim(st.dim(), [&](auto d) { fit_curvatures<decltype(d)::value>(st); });
+  dispatch_dim(st.dim(), [&](auto d) {
+    mark_buried<decltype(d)::value>(st);
+    st.halo.refresh(st.p);  // the fits read the neighbours' marks
+    fit_curvatures<decltype(d)::value>(st);
+  });
 }
 
 // F_i = 2 sigma kappa_i V_i g_i on the particles acted on, kappa_i the kernel-weighted mean of

@@ -59,6 +59,8 @@ class SurfaceTension final : public Effect {
 
  private:
   template <int D>
+  void mark_buried(State& st);
+  template <int D>
   void fit_curvatures(State& st);
   template <int D>
   void apply_forces(State& st);

@@ -41,8 +41,10 @@ rheo_test_executable(validation_tests validation 900
 
 # Long forms of the validation (`ctest -L validation_long`, about 45 minutes on 2 cores): the
 # cavity at Ra = 1e5 on a ladder of three resolutions and at Ra = 1e6, gallium melting at 42
-# across. The Ra = 1e6 case does not pass yet (80 across: Nu -8 %, u_max -10 %, v_max -8 %).
-rheo_test_executable(long_validation_tests validation_long 7200 validation/test_buoyancy.cpp validation/test_gallium.cpp)
+# across, the settled static drop of radius 40 (surface tension). The Ra = 1e6 case does not
+# pass yet (80 across: Nu -8 %, u_max -10 %, v_max -8 %).
+rheo_test_executable(long_validation_tests validation_long 7200 validation/test_buoyancy.cpp validation/test_gallium.cpp
+                     validation/test_surface_tension.cpp)
 target_compile_definitions(long_validation_tests PRIVATE RHEO_VALIDATION_LONG=1)
 
 # Validation checks that do not pass yet, kept visible but out of the default run:
@@ -263,3 +265,4 @@ if(RHEO_MPI_RHEO)
   set_tests_properties(mpi.same_as_serial mpi.restart_ranks mpi.failures mpi.slurm_sweep mpi.pvtu_render PROPERTIES
                        LABELS mpi TIMEOUT 1800)
 endif()
+rheo_test_executable(scratch_tests scratch 900 scratch/scratch.cpp)

@@ -65,18 +65,25 @@ DropFigures static_drop(double radius, double settle, double end, const std::vec
   return {error_sum / samples, mu * u_max / sigma, R, static_cast<double>(sim->state().p.n_local)};
 }
 
+void expect_laplace(double radius, double settle, double end, bool check_capillary) {
+  const DropFigures f = static_drop(radius, settle, end);
+  std::printf("static drop, %g spacings (%g particles, R = %.3f at the end): interior pressure %+.2f %% of "
+              "sigma/R over t in [%g, %g]; Ca = mu u_max / sigma = %.2e\n",
+              radius, f.particles, f.radius, 100.0 * f.laplace_error, settle, end, f.capillary);
+  EXPECT_LT(std::abs(f.laplace_error), 0.02);
+  if (check_capillary) EXPECT_LT(f.capillary, 1e-3);
+}
+
+// 20 spacings: settled by t = 400 (the square lattice's n = 4 shape mode, period about 70,
+// damped by mu = 2). 40 spacings: the pressure from t = 500; its shape mode (period about 200)
+// takes to t = 2000 to die down below Ca = 1e-3, which the long form checks.
 TEST(SurfaceTensionValidation, StaticDropHasTheLaplacePressure) {
-  struct Case {
-    double radius, settle, end;
-  };
-  for (const Case& c : {Case{20.0, 400.0, 600.0}, Case{40.0, 500.0, 700.0}}) {
-    const DropFigures f = static_drop(c.radius, c.settle, c.end);
-    std::printf("static drop, %g spacings (%g particles, R = %.3f at the end): interior pressure %+.2f %% of "
-                "sigma/R over t in [%g, %g]; Ca = mu u_max / sigma = %.2e\n",
-                c.radius, f.particles, f.radius, 100.0 * f.laplace_error, c.settle, c.end, f.capillary);
-    EXPECT_LT(std::abs(f.laplace_error), 0.02);
-    EXPECT_LT(f.capillary, 1e-3);
-  }
+  expect_laplace(20.0, 400.0, 600.0, true);
+#if RHEO_VALIDATION_LONG
+  expect_laplace(40.0, 2000.0, 2500.0, true);
+#else
+  expect_laplace(40.0, 500.0, 700.0, false);
+#endif
 }
 
 }  // namespace
