@@ -265,4 +265,3 @@ if(RHEO_MPI_RHEO)
   set_tests_properties(mpi.same_as_serial mpi.restart_ranks mpi.failures mpi.slurm_sweep mpi.pvtu_render PROPERTIES
                        LABELS mpi TIMEOUT 1800)
 endif()
-rheo_test_executable(scratch_tests scratch 900 scratch/scratch.cpp)

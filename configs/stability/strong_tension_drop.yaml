@@ -6,10 +6,11 @@
 # mu / sqrt(rho sigma R) = 0.026: the surface energy of the jagged start turns into capillary
 # waves and sound that viscosity hardly damps, and any kink in the curvature (a particle that
 # dips under the outer row) pushes particles out or lets the drop self-propel.
-# Asserted: no NaN, no lost particle, none outside the domain, density ratio in [0.98, 1.02];
-# kinetic energy never above 2 % of the surface energy sigma 2 pi R; the drop's centre-of-mass
-# speed below 1e-3 sqrt(sigma / (rho dx)); at the end the mean pressure within R/2 of the centre,
-# averaged over the last quarter of the run, within 5 % of sigma / R.
+# Asserted: no NaN, no lost particle, none outside the domain, density ratio in [0.95, 1.05]
+# (the first steps squeeze the jagged corners); kinetic energy never above 2 % of the surface
+# energy sigma 2 pi R and at the end below 0.2 of its peak; the drop's centre-of-mass speed below
+# 5e-3 sqrt(sigma / (rho dx)) (the force does not conserve momentum exactly); the mean pressure
+# within R/2 of the centre, averaged over the last quarter of the run, within 5 % of sigma / R.
 # Short form: 3000 steps (t = 190, about 7 periods of the n = 6 capillary mode). Long form
 # (RHEO_STABILITY_LONG=1): 30000 steps.
 title: Stability - strong surface tension, low viscosity (reduced units)

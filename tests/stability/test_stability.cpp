@@ -779,5 +779,61 @@ TEST(Stability, AnchoredSolidMeltingIntoAThinLayer) {
   EXPECT_GT(liquid / mass, long_form() ? 0.15 : 0.05);
 }
 
+// ---- strong surface tension, low viscosity ----------------------------------------------------
+// Reported, not asserted: kinetic + elastic + surface energy (sigma times the area
+// surface_tension sees), which the continuum surface force does not conserve (it is not derived
+// from that area).
+TEST(Stability, StrongSurfaceTensionLowViscosity) {
+  const Scene sc = stability_scene("strong_tension_drop");
+  const double sigma = 1.0, R = 15.0;
+  Guard guard(sc, Vec::Zero(), 0.95, 1.05, -1.0);
+  auto energy = [&](const Simulation& s) {
+    return mechanical_energy(s, sc.materials, Vec::Zero()) + test::column(s.diagnostics(), "surface_energy");
+  };
+  double e0 = 0.0, e_max = 0.0, ke_max = 0.0, u_cm = 0.0, P_sum = 0.0;
+  int P_samples = 0;
+  {
+    auto s0 = make_simulation(sc);
+    s0->setup();
+    e0 = e_max = energy(*s0);
+  }
+  const std::int64_t steps = sc.time.steps;
+  auto sim = test::run(sc, [&](Simulation& s) {
+    guard(s);
+    const Diagnostics d = s.diagnostics();
+    ke_max = std::max(ke_max, test::column(d, "kinetic_energy"));
+    e_max = std::max(e_max, energy(s));
+    const Particles& p = s.state().p;
+    Vec c = Vec::Zero(), mom = Vec::Zero();
+    double m = 0.0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      c += p.m[i] * p.x[i];
+      mom += p.m[i] * p.v[i];
+      m += p.m[i];
+    }
+    c /= m;
+    u_cm = std::max(u_cm, mom.norm() / m);
+    if (s.state().step < steps - steps / 4) return;
+    double P = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < p.n_local; ++i)
+      if ((p.x[i] - c).norm() < 0.5 * R) P += p.P[i], ++n;
+    P_sum += P / n;
+    ++P_samples;
+  });
+  guard.finish("strong surface tension");
+  const double surface = sigma * 2.0 * M_PI * R, laplace = P_sum / P_samples / (sigma / R) - 1.0;
+  std::printf("strong surface tension: t = %g; energy start %.5g, max %.5g (%+.2e of start); KE max %.3g = "
+              "%.2e of sigma 2 pi R; centre-of-mass speed max %.2e; interior pressure over the last quarter "
+              "%+.2f %% of sigma/R\n",
+              sim->state().time, e0, e_max, e_max / e0 - 1.0, ke_max, ke_max / surface, u_cm, 100.0 * laplace);
+  const double ke_end = test::column(sim->diagnostics(), "kinetic_energy");
+  std::printf("strong surface tension: KE at the end %.3g (%.3g of its peak)\n", ke_end, ke_end / ke_max);
+  EXPECT_LT(ke_end, 0.2 * ke_max);
+  EXPECT_LT(ke_max, 0.02 * surface);
+  EXPECT_LT(u_cm, 5e-3);
+  EXPECT_LT(std::abs(laplace), 0.05);
+}
+
 }  // namespace
 }  // namespace rheo
