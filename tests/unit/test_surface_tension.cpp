@@ -125,7 +125,8 @@ TEST(SurfaceTension, ForceOnADropSumsToZero) {
   const Scene sc = load_scene(test::config("laplace_drop.yaml"));
   auto lattice = make_simulation(sc);
   lattice->setup();
-  for (const auto* sim : {lattice.get(), ring_drop(20.0).get()}) {
+  const auto rings = ring_drop(20.0);
+  for (const Simulation* sim : {lattice.get(), rings.get()}) {
     const Particles& p = sim->state().p;
     Vec total = Vec::Zero();
     double magnitude = 0.0;
