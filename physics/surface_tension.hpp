@@ -15,7 +15,12 @@
 // kappa: at each surface particle, a weighted least-squares fit (weights W_ij) of the heights of
 // its surface neighbours above the tangent plane of n_i, h(s) = a + b.s + s.C.s / 2, gives the
 // curvature of the graph at s = 0 (parabola in 2D, quadric in 3D; the height-function estimate
-// of e.g. Cummins, Francois & Kothe 2005, here on the particles). The particles' centres lie
+// of e.g. Cummins, Francois & Kothe 2005, here on the particles), refitted without the points
+// the first fit misses by a quarter spacing. A surface particle with another more than a quarter
+// spacing above it within 1.5 spacings is buried (just under the outer row): it gets no fit and
+// is left out of the others'. Fits sharper than a radius of half the support are clipped
+// (2 (d - 1) / h). The Adami, Hu & Adams (2010) divergence of the unit normal was tried first
+// and read about 4 times 1/R on a lattice disc (its layer normals are poor). The particles' centres lie
 // about half a spacing inside the surface a fluid of their volume fills, so each principal
 // curvature k is moved out to that parallel surface, k / (1 + k dx / 2), dx = V_i^(1/d). Every
 // particle then takes the kernel-weighted mean of the surface particles' kappa around it
