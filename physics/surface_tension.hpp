@@ -19,8 +19,9 @@
 // the first fit misses by a quarter spacing. A surface particle with another more than a quarter
 // spacing above it within 1.5 spacings is buried (just under the outer row): it gets no fit and
 // is left out of the others'. Fits sharper than a radius of half the support are clipped
-// (2 (d - 1) / h). The Adami, Hu & Adams (2010) divergence of the unit normal was tried first
-// and read about 4 times 1/R on a lattice disc (its layer normals are poor). The particles' centres lie
+// (2 (d - 1) / h). The Adami, Hu & Adams (2010) divergence of the unit normal, tried first (over
+// surface and layer neighbours), read about 4 times 1/R on a lattice disc and was not pursued.
+// The particles' centres lie
 // about half a spacing inside the surface a fluid of their volume fills, so each principal
 // curvature k is moved out to that parallel surface, k / (1 + k dx / 2), dx = V_i^(1/d). Every
 // particle then takes the kernel-weighted mean of the surface particles' kappa around it
