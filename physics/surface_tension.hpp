@@ -21,9 +21,9 @@
 // is left out of the others'. Fits sharper than a radius of half the support are clipped
 // (2 (d - 1) / h). The Adami, Hu & Adams (2010) divergence of the unit normal, tried first (over
 // surface and layer neighbours), read about 4 times 1/R on a lattice disc and was not pursued.
-// The particles' centres lie
-// about half a spacing inside the surface a fluid of their volume fills, so each principal
-// curvature k is moved out to that parallel surface, k / (1 + k dx / 2), dx = V_i^(1/d). Every
+// The particles' centres lie about half a spacing inside the surface a fluid of their volume
+// fills, so each principal curvature k is moved out to that parallel surface, k / (1 + k dx / 2),
+// dx = V_i^(1/d). Every
 // particle then takes the kernel-weighted mean of the surface particles' kappa around it
 // (itself included when it is one): this smooths the lattice noise of single fits and gives
 // the layer particles, which carry about half of the area, the curvature of the surface above
