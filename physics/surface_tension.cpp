@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -42,6 +43,20 @@ Eigen::Matrix<double, D, D - 1> tangent_frame(const VecD<D>& n) {
     T.col(1) = n.cross(t1);
   }
   return T;
+}
+
+// The weighted median of (value, weight) pairs: the smallest value at which the weights reach
+// half of their sum. Sorts the pairs.
+double weighted_median(std::vector<std::pair<double, double>>& ks) {
+  double total = 0.0;
+  for (const auto& k : ks) total += k.second;
+  std::sort(ks.begin(), ks.end());
+  double reached = 0.0;
+  for (const auto& k : ks) {
+    reached += k.second;
+    if (reached >= 0.5 * total) return k.first;
+  }
+  return ks.back().first;
 }
 
 }  // namespace
@@ -201,28 +216,43 @@ void SurfaceTension::apply_forces(State& st) {
   const double w0 = st.kernel.W0();
   area_.assign(p.n_local, 0.0);
   kappa_.assign(p.n_local, 0.0);
+  force_.assign(p.n_local, Vec::Zero());
   for_each_owned(p, [&](std::size_t i) {
     if (!acted_on(p, i)) return;
     const V xi = head<D>(p.x[i]), n = head<D>(p.normal[i]);
     V g = V::Zero();
-    const bool own = surface_fluid(p, i) && std::isfinite(p.curvature[i]);
-    double wk = own ? w0 * p.curvature[i] : 0.0, w = own ? w0 : 0.0;
+    static thread_local std::vector<std::pair<double, double>> ks;  // (kappa, weight)
+    ks.clear();
+    if (surface_fluid(p, i) && std::isfinite(p.curvature[i])) ks.emplace_back(p.curvature[i], w0);
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors.j(i, q);
       const V xij = xi - head<D>(p.x[j]);
       const double r2 = xij.squaredNorm();
       g += st.volume(j) * grad.factor(q, r2) * xij;
       if (!surface_fluid(p, j) || !std::isfinite(p.curvature[j]) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
-      const double wj = grad.value(q, r2);
-      wk += wj * p.curvature[j];
-      w += wj;
+      ks.emplace_back(p.curvature[j], grad.value(q, r2));
     }
-    if (w <= 0.0) return;
-    const double Vi = st.volume(i), kappa = wk / w;
-    const V F = 2.0 * s_.sigma * kappa * Vi * g;
-    for (int a = 0; a < D; ++a) p.a[i][a] += F[a] / p.m[i];
+    if (ks.empty()) return;
+    const double Vi = st.volume(i), kappa = weighted_median(ks);
+    force_[i] = widen<D>(V(2.0 * s_.sigma * kappa * Vi * g));
     area_[i] = 2.0 * Vi * g.norm();
     kappa_[i] = kappa;
+  });
+  // The net force, taken back from each particle in proportion to its area.
+  std::array<ExactSum, D> net;
+  ExactSum area;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    if (area_[i] <= 0.0) continue;
+    for (int a = 0; a < D; ++a) net[static_cast<std::size_t>(a)] += force_[i][a];
+    area += area_[i];
+  }
+  const double A = st.comm->sum(area);
+  if (A <= 0.0) return;
+  V per_area;
+  for (int a = 0; a < D; ++a) per_area[a] = st.comm->sum(net[static_cast<std::size_t>(a)]) / A;
+  for_each_owned(p, [&](std::size_t i) {
+    if (area_[i] <= 0.0) return;
+    for (int a = 0; a < D; ++a) p.a[i][a] += (force_[i][a] - area_[i] * per_area[a]) / p.m[i];
   });
   // The frames show the curvature the force used (0 where none acted).
   std::copy(kappa_.begin(), kappa_.end(), p.curvature.begin());

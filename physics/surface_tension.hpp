@@ -24,10 +24,22 @@
 // The particles' centres lie about half a spacing inside the surface a fluid of their volume
 // fills, so each principal curvature k is moved out to that parallel surface, k / (1 + k dx / 2),
 // dx = V_i^(1/d). Every
-// particle then takes the kernel-weighted mean of the surface particles' kappa around it
-// (itself included when it is one): this smooths the lattice noise of single fits and gives
-// the layer particles, which carry about half of the area, the curvature of the surface above
-// them rather than that of their own level set.
+// particle then takes the kernel-weighted median of the surface particles' kappa around it
+// (itself included when it is one): this removes the lattice noise of single fits, and a single
+// fit that jumps (a neighbour reclassed) moves it by at most one neighbour's share; the layer
+// particles, which carry about half of the area, get the curvature of the surface above them
+// rather than that of their own level set.
+//
+// Momentum: sum_i kappa_i V_i g_i vanishes for a uniform kappa only, so the net force of the
+// particles' forces (the noise of kappa over the surface) is taken back from each particle in
+// proportion to its area A_i: the tension moves no momentum into the scene. Forms tried and left
+// (measured on configs/laplace_drop.yaml, radius 20): the pairwise tension pressure
+// sum_j V_i V_j sigma (kappa_i + kappa_j) grad W_ij with kappa extended into the liquid
+// conserves momentum by itself but cancels the fluid's own pressure pair by pair (the effective
+// pressure is 0 inside the drop), so nothing keeps the particles ordered: half the surface
+// particles ended buried and the mean curvature read 0.78 / R; with the mean curvature as a
+// force on the surface and only the rest pairwise, a settled drop stays settled but a lattice
+// start does not settle.
 #include <vector>
 
 #include "solver/effect.hpp"
@@ -75,6 +87,7 @@ class SurfaceTension final : public Effect {
   // Of the owned particles at the last force pass: the area A_i and the curvature used (0 where
   // no force acted).
   std::vector<double> area_, kappa_;
+  std::vector<Vec> force_;  // the force before the net force is taken back
   std::vector<double> fitted_;  // this step's fits, before they replace the buried marks
 };
 

@@ -39,6 +39,7 @@ effects:
   viscosity: {}
   surface: {}
   surface_tension: {sigma: 1.0}
+  shifting: {}
 time:
   dt: 0.1
   adaptive: true

@@ -71,7 +71,9 @@ void expect_laplace(double radius, double settle, double end, bool check_capilla
               "sigma/R over t in [%g, %g]; Ca = mu u_max / sigma = %.2e\n",
               radius, f.particles, f.radius, 100.0 * f.laplace_error, settle, end, f.capillary);
   EXPECT_LT(std::abs(f.laplace_error), 0.02);
-  if (check_capillary) EXPECT_LT(f.capillary, 1e-3);
+  if (check_capillary) {
+    EXPECT_LT(f.capillary, 1e-3);
+  }
 }
 
 // 20 spacings: settled by t = 400 (the square lattice's n = 4 shape mode, period about 70,
