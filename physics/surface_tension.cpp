@@ -45,20 +45,6 @@ Eigen::Matrix<double, D, D - 1> tangent_frame(const VecD<D>& n) {
   return T;
 }
 
-// The weighted median of (value, weight) pairs: the smallest value at which the weights reach
-// half of their sum. Sorts the pairs.
-double weighted_median(std::vector<std::pair<double, double>>& ks) {
-  double total = 0.0;
-  for (const auto& k : ks) total += k.second;
-  std::sort(ks.begin(), ks.end());
-  double reached = 0.0;
-  for (const auto& k : ks) {
-    reached += k.second;
-    if (reached >= 0.5 * total) return k.first;
-  }
-  return ks.back().first;
-}
-
 }  // namespace
 
 double graph_curvature_2d(double b, double c, double offset) {
@@ -221,19 +207,20 @@ void SurfaceTension::apply_forces(State& st) {
     if (!acted_on(p, i)) return;
     const V xi = head<D>(p.x[i]), n = head<D>(p.normal[i]);
     V g = V::Zero();
-    static thread_local std::vector<std::pair<double, double>> ks;  // (kappa, weight)
-    ks.clear();
-    if (surface_fluid(p, i) && std::isfinite(p.curvature[i])) ks.emplace_back(p.curvature[i], w0);
+    const bool own = surface_fluid(p, i) && std::isfinite(p.curvature[i]);
+    double wk = own ? w0 * p.curvature[i] : 0.0, w = own ? w0 : 0.0;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors.j(i, q);
       const V xij = xi - head<D>(p.x[j]);
       const double r2 = xij.squaredNorm();
       g += st.volume(j) * grad.factor(q, r2) * xij;
       if (!surface_fluid(p, j) || !std::isfinite(p.curvature[j]) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
-      ks.emplace_back(p.curvature[j], grad.value(q, r2));
+      const double wj = grad.value(q, r2);
+      wk += wj * p.curvature[j];
+      w += wj;
     }
-    if (ks.empty()) return;
-    const double Vi = st.volume(i), kappa = weighted_median(ks);
+    if (w <= 0.0) return;
+    const double Vi = st.volume(i), kappa = wk / w;
     force_[i] = widen<D>(V(2.0 * s_.sigma * kappa * Vi * g));
     area_[i] = 2.0 * Vi * g.norm();
     kappa_[i] = kappa;

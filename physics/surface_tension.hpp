@@ -24,11 +24,11 @@
 // The particles' centres lie about half a spacing inside the surface a fluid of their volume
 // fills, so each principal curvature k is moved out to that parallel surface, k / (1 + k dx / 2),
 // dx = V_i^(1/d). Every
-// particle then takes the kernel-weighted median of the surface particles' kappa around it
-// (itself included when it is one): this removes the lattice noise of single fits, and a single
-// fit that jumps (a neighbour reclassed) moves it by at most one neighbour's share; the layer
-// particles, which carry about half of the area, get the curvature of the surface above them
-// rather than that of their own level set.
+// particle then takes the kernel-weighted mean of the surface particles' kappa around it
+// (itself included when it is one): this smooths the lattice noise of single fits and gives
+// the layer particles, which carry about half of the area, the curvature of the surface above
+// them rather than that of their own level set. (A weighted median was tried: the same Laplace
+// pressure, but the low-viscosity drop of the stability suite blew up at t = 65 instead of 400.)
 //
 // Momentum: sum_i kappa_i V_i g_i vanishes for a uniform kappa only, so the net force of the
 // particles' forces (the noise of kappa over the surface) is taken back from each particle in

@@ -9,7 +9,7 @@
 # Asserted: no NaN, no lost particle, none outside the domain, density ratio in [0.95, 1.05]
 # (the first steps squeeze the jagged corners); kinetic energy never above 2 % of the surface
 # energy sigma 2 pi R and at the end below 0.2 of its peak; the drop's centre-of-mass speed below
-# 5e-3 sqrt(sigma / (rho dx)) (the force does not conserve momentum exactly); the mean pressure
+# 5e-3 sqrt(sigma / (rho dx)); the mean pressure
 # within R/2 of the centre, averaged over the last quarter of the run, within 5 % of sigma / R.
 # Short form: 3000 steps (t = 190, about 7 periods of the n = 6 capillary mode). Long form
 # (RHEO_STABILITY_LONG=1): 30000 steps.
@@ -39,7 +39,6 @@ effects:
   viscosity: {}
   surface: {}
   surface_tension: {sigma: 1.0}
-  shifting: {}
 time:
   dt: 0.1
   adaptive: true

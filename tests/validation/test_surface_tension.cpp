@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "tests/test_util.hpp"
 
@@ -86,6 +88,147 @@ TEST(SurfaceTensionValidation, StaticDropHasTheLaplacePressure) {
 #else
   expect_laplace(40.0, 500.0, 700.0, false);
 #endif
+}
+
+// ---- oscillating drop -------------------------------------------------------------------------
+// configs/drop_oscillation.yaml at radius R0: the period of the n = 2 mode against
+// omega^2 = 6 sigma / (rho R^3), R the radius of the drop's volume at the start.
+struct Oscillation {
+  double period, theory, radius;
+};
+
+Oscillation oscillating_drop(double R0) {
+  const double omega0 = std::sqrt(6.0 / (R0 * R0 * R0)), a = 0.05 * omega0, T0 = 2.0 * M_PI / omega0;
+  const std::string L = std::to_string(2.0 * R0), A = std::to_string(a);
+  const Scene sc = load_scene(test::config("drop_oscillation.yaml"),
+                              {"bodies.0.shape={type: disc, center: [0, 0], radius: " + std::to_string(R0) + "}",
+                               "domain.lo=[-" + L + ", -" + L + "]", "domain.hi=[" + L + ", " + L + "]",
+                               "bodies.0.velocity={expression: [\"" + A + " * x\", \"-" + A + " * y\"]}",
+                               "time.end_time=" + std::to_string(2.2 * T0), "output.every_time=" + std::to_string(T0)});
+  double prev_q = 0.0, prev_t = 0.0, R = 0.0;
+  std::vector<double> zeros;
+  test::run(sc, [&](Simulation& s) {
+    const Particles& p = s.state().p;
+    Vec c = Vec::Zero();
+    double m = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      c += p.m[i] * p.x[i];
+      m += p.m[i];
+      volume += p.m[i] / p.rho[i];
+    }
+    c /= m;
+    if (R == 0.0) R = std::sqrt(volume / M_PI);
+    double q = 0.0, r2 = 0.0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      const Vec d = p.x[i] - c;
+      q += p.m[i] * (d[0] * d[0] - d[1] * d[1]);
+      r2 += p.m[i] * d.squaredNorm();
+    }
+    const double t = s.state().time, Q = q / r2;
+    if (t > 0.01 * T0 && prev_q * Q < 0.0) zeros.push_back(prev_t + (t - prev_t) * prev_q / (prev_q - Q));
+    prev_q = Q;
+    prev_t = t;
+  });
+  EXPECT_GE(zeros.size(), 4u) << "radius " << R0;
+  if (zeros.size() < 4) return {0.0, 1.0, R};
+  // Two full periods between the first and the fifth crossing, when the run reaches it.
+  const std::size_t last = zeros.size() >= 5 ? 4 : 2;
+  const double period = (zeros[last] - zeros[0]) / (0.5 * static_cast<double>(last));
+  return {period, 2.0 * M_PI / std::sqrt(6.0 / (R * R * R)), R};
+}
+
+// The period converges to the theory as the drop is resolved: +2.40 % at radius 20, +1.66 % at
+// 30, +1.16 % at 40 spacings (the shape's amplitude 5 % of R, nu = 0.2; the viscous shift of the
+// period, (gamma / omega)^2 / 2 with gamma = 2 n (n - 1) nu / R^2, is 0.3 % at R = 20).
+TEST(SurfaceTensionValidation, DropOscillatesInModeTwo) {
+  double previous = 1.0;
+  for (double R0 : {20.0, 30.0, 40.0}) {
+    const Oscillation o = oscillating_drop(R0);
+    const double error = o.period / o.theory - 1.0;
+    std::printf("oscillating drop, radius %g (R = %.3f): period %.2f against %.2f: %+.2f %%\n", R0, o.radius, o.period,
+                o.theory, 100.0 * error);
+    EXPECT_LT(std::abs(error), 0.03) << "radius " << R0;
+    EXPECT_LT(std::abs(error), std::abs(previous)) << "radius " << R0 << ": no closer than the coarser drop";
+    previous = error;
+  }
+}
+
+// ---- a square drop relaxes to a circle ----------------------------------------------------------
+// laplace_drop.yaml with a square of the area of a disc of radius 20 (square lattice) instead of
+// the disc, nu = 0.5, with shifting: by t = 500 the surface is a circle (the outer row's radii
+// within 0.1 spacing of each other), every surface particle is in the outer row (none inside
+// the drop: no holes), no splash particle, no two particles closer than 0.6 spacings, and the
+// interior is at the Laplace pressure.
+TEST(SurfaceTensionValidation, SquareDropRelaxesToACircle) {
+  const double R0 = 20.0, h = 0.5 * std::sqrt(M_PI) * R0;
+  const std::string H = std::to_string(h);
+  const Scene sc = load_scene(test::config("laplace_drop.yaml"),
+                              {"bodies.0.shape={type: box, lo: [-" + H + ", -" + H + "], hi: [" + H + ", " + H + "]}",
+                               "materials.liquid.viscosity=0.5", "effects.shifting={}", "time.end_time=500"});
+  auto sim = test::run(sc);
+  const Particles& p = sim->state().p;
+  double R = 0.0, P = 0.0;
+  interior(p, 2, &R, &P);
+  Vec c = Vec::Zero();
+  double m = 0.0;
+  for (std::size_t i = 0; i < p.n_local; ++i) c += p.m[i] * p.x[i], m += p.m[i];
+  c /= m;
+  double r_min = 1e300, r_max = 0.0, closest = 1e300;
+  int surface = 0, splash = 0;
+  const NeighborList& nb = sim->state().neighbors;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const double r = (p.x[i] - c).norm();
+    if (p.surface[i] == SurfaceClass::surface) {
+      r_min = std::min(r_min, r);
+      r_max = std::max(r_max, r);
+      ++surface;
+    }
+    splash += p.surface[i] == SurfaceClass::splash;
+    for (std::size_t q = nb.begin(i); q < nb.end(i); ++q) closest = std::min(closest, (p.x[i] - p.x[nb.j(i, q)]).norm());
+  }
+  std::printf("square drop at t = %g: R = %.3f, %d surface particles at r in [%.3f, %.3f], %d splash, closest pair "
+              "%.3f spacings, interior pressure %+.2f %% of sigma / R\n",
+              sim->state().time, R, surface, r_min, r_max, splash, closest, 100.0 * (P * R - 1.0));
+  EXPECT_LT(r_max - r_min, 0.1);
+  EXPECT_NEAR(r_max, R - 0.5, 0.1);  // the outer row, half a spacing inside the volume's radius
+  EXPECT_EQ(splash, 0);
+  EXPECT_GT(closest, 0.6);
+  EXPECT_LT(std::abs(P * R - 1.0), 0.05);
+}
+
+// ---- 3D: a static sphere ----------------------------------------------------------------------
+// laplace_drop.yaml in 3D: a sphere cut from a cubic lattice; its interior pressure settles at
+// 2 sigma / R. Radius 10 here (4224 particles, to t = 160, averaged over t >= 120); radius 20
+// (33 552 particles, to t = 500, averaged over t >= 250: the breathing mode rings down slowly)
+// in the long form.
+TEST(SurfaceTensionValidation, StaticSphereHasTheLaplacePressure) {
+#if RHEO_VALIDATION_LONG
+  const double R0 = 20.0, settle = 250.0, end = 500.0;
+#else
+  const double R0 = 10.0, settle = 120.0, end = 160.0;
+#endif
+  const std::string L = std::to_string(1.6 * R0);
+  const Scene sc = load_scene(test::config("laplace_drop.yaml"),
+                              {"dimension=3", "domain.lo=[-" + L + ", -" + L + ", -" + L + "]",
+                               "domain.hi=[" + L + ", " + L + ", " + L + "]", "domain.boundary=[open, open, open]",
+                               "bodies.0.shape={type: sphere, center: [0, 0, 0], radius: " + std::to_string(R0) + "}",
+                               "bodies.0.lattice={type: cubic, spacing: 1.0}", "time.end_time=" + std::to_string(end)});
+  double error_sum = 0.0, u_max = 0.0;
+  int samples = 0;
+  auto sim = test::run(sc, [&](Simulation& s) {
+    if (s.state().time < settle || s.state().step % 10) return;
+    const Particles& p = s.state().p;
+    double R = 0.0, P = 0.0;
+    interior(p, 3, &R, &P);
+    error_sum += P / (2.0 / R) - 1.0;
+    ++samples;
+    for (std::size_t i = 0; i < p.n_local; ++i) u_max = std::max(u_max, p.v[i].norm());
+  });
+  const double error = error_sum / samples, capillary = 2.0 * u_max;  // mu = 2, sigma = 1
+  std::printf("static sphere, radius %g (%zu particles): interior pressure %+.2f %% of 2 sigma / R over t in [%g, %g]; "
+              "Ca = %.2e\n", R0, sim->state().p.n_local, 100.0 * error, settle, end, capillary);
+  EXPECT_LT(std::abs(error), 0.02);
+  EXPECT_LT(capillary, 1e-3);
 }
 
 }  // namespace
