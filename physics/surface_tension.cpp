@@ -74,7 +74,10 @@ double capillary_dt(double c_st, double rho, double dx, double sigma) {
   return c_st * std::sqrt(rho * dx * dx * dx / (2.0 * M_PI * sigma));
 }
 
-void SurfaceTension::allocate(Particles& p) const { p.allocate(Field::curvature); }
+void SurfaceTension::allocate(Particles& p) const {
+  p.allocate(Field::curvature);
+  if (s_.dsigma_dT != 0.0) p.allocate(Field::thermal);
+}
 
 bool SurfaceTension::acted_on(const Particles& p, std::size_t i) const {
   if (p.phase[i] != Phase::fluid || p.motion[i] != Motion::free) return false;
@@ -191,29 +194,47 @@ void SurfaceTension::pre_force(State& st) {
   });
 }
 
-// F_i = 2 sigma kappa_i V_i g_i on the particles acted on, kappa_i the kernel-weighted mean of
-// the fitted curvatures of the surface particles around i that face its way (i included), none
-// where no such particle has a fit.
+double SurfaceTension::sigma_at(const Particles& p, std::size_t i) const {
+  if (s_.dsigma_dT == 0.0) return s_.sigma;
+  return std::max(0.0, s_.sigma + s_.dsigma_dT * (p.T[i] - s_.T_ref));
+}
+
+// On the particles acted on: F_i = 2 sigma_i kappa_i V_i g_i (normal), kappa_i the kernel-weighted
+// mean of the fitted curvatures of the surface particles around i that face its way (i
+// included), none where no such particle has a fit; with dsigma_dT, plus the Marangoni force
+// A_i (I - n_i n_i) grad sigma_i, grad sigma = dsigma_dT grad T, grad T the renormalised
+// difference gradient over the fluid neighbours of the chosen materials (first-order exact at
+// the surface, where the kernel is cut: B_i^-1 sum_j V_j (T_j - T_i) grad W_ij,
+// B_i = sum_j V_j grad W_ij (x_j - x_i)^T).
 template <int D>
 void SurfaceTension::apply_forces(State& st) {
   using V = VecD<D>;
+  using M = Eigen::Matrix<double, D, D>;
   Particles& p = st.p;
   const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
   const double w0 = st.kernel.W0();
+  const bool marangoni = s_.dsigma_dT != 0.0;
   area_.assign(p.n_local, 0.0);
   kappa_.assign(p.n_local, 0.0);
   force_.assign(p.n_local, Vec::Zero());
+  tangential_.assign(marangoni ? p.n_local : 0, Vec::Zero());
   for_each_owned(p, [&](std::size_t i) {
     if (!acted_on(p, i)) return;
     const V xi = head<D>(p.x[i]), n = head<D>(p.normal[i]);
-    V g = V::Zero();
+    V g = V::Zero(), dT = V::Zero();
+    M B = M::Zero();
     const bool own = surface_fluid(p, i) && std::isfinite(p.curvature[i]);
     double wk = own ? w0 * p.curvature[i] : 0.0, w = own ? w0 : 0.0;
     for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
       const std::uint32_t j = st.neighbors.j(i, q);
       const V xij = xi - head<D>(p.x[j]);
       const double r2 = xij.squaredNorm();
-      g += st.volume(j) * grad.factor(q, r2) * xij;
+      const V gij = st.volume(j) * grad.factor(q, r2) * xij;
+      g += gij;
+      if (marangoni && p.phase[j] == Phase::fluid && picks(s_.materials, p.material[j])) {
+        dT += (p.T[j] - p.T[i]) * gij;
+        B -= gij * xij.transpose();
+      }
       if (!surface_fluid(p, j) || !std::isfinite(p.curvature[j]) || head<D>(p.normal[j]).dot(n) <= 0.0) continue;
       const double wj = grad.value(q, r2);
       wk += wj * p.curvature[j];
@@ -221,11 +242,16 @@ void SurfaceTension::apply_forces(State& st) {
     }
     if (w <= 0.0) return;
     const double Vi = st.volume(i), kappa = wk / w;
-    force_[i] = widen<D>(V(2.0 * s_.sigma * kappa * Vi * g));
+    force_[i] = widen<D>(V(2.0 * sigma_at(p, i) * kappa * Vi * g));
     area_[i] = 2.0 * Vi * g.norm();
     kappa_[i] = kappa;
+    if (marangoni && std::abs(B.determinant()) > 1e-6) {
+      const V grad_sigma = s_.dsigma_dT * B.inverse() * dT;
+      tangential_[i] = widen<D>(V(area_[i] * (grad_sigma - n * n.dot(grad_sigma))));
+    }
   });
-  // The net force, taken back from each particle in proportion to its area.
+  // The net normal force, taken back from each particle in proportion to its area (the
+  // Marangoni force is not: a surface-tension gradient does push a liquid along).
   std::array<ExactSum, D> net;
   ExactSum area;
   for (std::size_t i = 0; i < p.n_local; ++i) {
@@ -234,12 +260,14 @@ void SurfaceTension::apply_forces(State& st) {
     area += area_[i];
   }
   const double A = st.comm->sum(area);
-  if (A <= 0.0) return;
-  V per_area;
-  for (int a = 0; a < D; ++a) per_area[a] = st.comm->sum(net[static_cast<std::size_t>(a)]) / A;
+  V per_area = V::Zero();
+  if (A > 0.0)
+    for (int a = 0; a < D; ++a) per_area[a] = st.comm->sum(net[static_cast<std::size_t>(a)]) / A;
   for_each_owned(p, [&](std::size_t i) {
     if (area_[i] <= 0.0) return;
     for (int a = 0; a < D; ++a) p.a[i][a] += (force_[i][a] - area_[i] * per_area[a]) / p.m[i];
+    if (marangoni)
+      for (int a = 0; a < D; ++a) p.a[i][a] += tangential_[i][a] / p.m[i];
   });
   // The frames show the curvature the force used (0 where none acted).
   std::copy(kappa_.begin(), kappa_.end(), p.curvature.begin());
@@ -255,19 +283,21 @@ void SurfaceTension::dt_bounds(const State& st, std::vector<DtBound>& b) const {
   for (std::size_t i = 0; i < std::min(p.n_local, area_.size()); ++i) {
     if (area_[i] <= 0.0) continue;
     const double V = st.volume(i);
-    bound = std::min(bound, capillary_dt(s_.c_st, p.m[i] / V, std::pow(V, 1.0 / p.dim), s_.sigma));
+    const double sigma = sigma_at(p, i);
+    if (sigma > 0.0) bound = std::min(bound, capillary_dt(s_.c_st, p.m[i] / V, std::pow(V, 1.0 / p.dim), sigma));
   }
   b.push_back({"surface_tension", st.comm->min(bound)});
 }
 
 void SurfaceTension::diagnostics(const State& st, std::vector<double>& d) const {
-  ExactSum area, weighted;
+  ExactSum area, weighted, energy;
   for (std::size_t i = 0; i < std::min(st.p.n_local, area_.size()); ++i) {
     area += area_[i];
     weighted += area_[i] * kappa_[i];
+    energy += area_[i] * sigma_at(st.p, i);
   }
   const double A = st.comm->sum(area), Ak = st.comm->sum(weighted);
-  d.push_back(s_.sigma * A);
+  d.push_back(st.comm->sum(energy));
   d.push_back(A > 0.0 ? Ak / A : 0.0);
 }
 
@@ -281,6 +311,11 @@ EffectSpec surface_tension_spec() {
   s.options = {required_number("sigma", "energy/length^(dim-1)",
                                "Surface tension coefficient, energy per area: force/length in 3D, force in 2D.")
                    .above(0),
+               number_option("dsigma_dT", "energy/length^(dim-1)/temperature", "0",
+                             "Change of the coefficient with temperature: `sigma(T) = sigma + dsigma_dT (T - T_ref)` "
+                             "(at least 0), with the Marangoni force along the surface. Needs temperatures (a "
+                             "thermal effect)."),
+               number_option("T_ref", "temperature", "0", "Temperature at which the coefficient is `sigma`."),
                materials_option("materials", "Materials whose free surface is under tension."),
                number_option("c_st", "dimensionless", "0.25",
                              "Time-step bound `c_st sqrt(rho dx^3 / (2 pi sigma))` (capillary waves), `dx = V^(1/d)`.")
@@ -288,7 +323,7 @@ EffectSpec surface_tension_spec() {
                    .at_most(1)};
   s.stages = kPreForce | kForce;
   s.allocates = {Field::curvature};
-  s.reads_from_neighbours = {Field::surface, Field::curvature};
+  s.reads_from_neighbours = {Field::surface, Field::curvature, Field::thermal};
   s.pair_sums = true;
   s.dt_bounds = {"surface_tension"};
   s.columns = {{"surface_energy", "mass length^2/time^2",
@@ -299,7 +334,9 @@ EffectSpec surface_tension_spec() {
              {"`surface_tension` without `pressure`", "`effects.surface_tension`",
               "needs effect 'pressure': the fluid's pressure is what balances the tension"},
              {"`surface_tension`, and no free fluid body of its materials", "`effects.surface_tension`",
-              "no free fluid body of its materials: there is no free surface to act on"}};
+              "no free fluid body of its materials: there is no free surface to act on"},
+             {"`surface_tension` with `dsigma_dT`, and no thermal effect", "`effects.surface_tension.dsigma_dT`",
+              "needs temperatures: add a thermal effect (heat_conduction, heating, surface_heat or phase_change)"}};
   s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
     if (!sc.has("surface"))
       r.add("effects.surface_tension", "needs effect 'surface' to find the free surface (its particles and normals)");
@@ -310,11 +347,17 @@ EffectSpec surface_tension_spec() {
       return b.motion == Motion::free && b.phase == Phase::fluid && picks(chosen, b.material);
     });
     if (!any) r.add("effects.surface_tension", "no free fluid body of its materials: there is no free surface to act on");
+    if (o.number("dsigma_dT") != 0.0 && !sc.has("heat_conduction") && !sc.has("heating") && !sc.has("surface_heat") &&
+        !sc.has("phase_change"))
+      r.add("effects.surface_tension.dsigma_dT",
+            "needs temperatures: add a thermal effect (heat_conduction, heating, surface_heat or phase_change)");
   };
   s.create = [](const SceneFacts&, const OptionValues* o, const std::vector<int>&) {
     SurfaceTensionSettings set;
     set.sigma = o->number("sigma");
     set.c_st = o->number("c_st");
+    set.dsigma_dT = o->number("dsigma_dT");
+    set.T_ref = o->number("T_ref");
     set.materials = o->at("materials").materials;
     return std::make_unique<SurfaceTension>(set);
   };

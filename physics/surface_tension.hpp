@@ -49,6 +49,7 @@ namespace rheo {
 struct SurfaceTensionSettings {
   double sigma = 0.0;  // energy per area: force/length (3D), force (2D)
   double c_st = 0.25;  // dt bound: c_st sqrt(rho dx^3 / (2 pi sigma))
+  double dsigma_dT = 0.0, T_ref = 0.0;  // sigma(T) = max(0, sigma + dsigma_dT (T - T_ref))
   std::vector<int> materials;  // empty: every material
 };
 
@@ -83,11 +84,13 @@ class SurfaceTension final : public Effect {
   template <int D>
   void apply_forces(State& st);
   bool acted_on(const Particles& p, std::size_t i) const;
+  double sigma_at(const Particles& p, std::size_t i) const;
   SurfaceTensionSettings s_;
   // Of the owned particles at the last force pass: the area A_i and the curvature used (0 where
   // no force acted).
   std::vector<double> area_, kappa_;
-  std::vector<Vec> force_;  // the force before the net force is taken back
+  std::vector<Vec> force_;       // the normal force before the net force is taken back
+  std::vector<Vec> tangential_;  // the Marangoni force (with dsigma_dT)
   std::vector<double> fitted_;  // this step's fits, before they replace the buried marks
 };
 

@@ -140,6 +140,34 @@ TEST(SurfaceTension, ForceOnADropSumsToZero) {
   }
 }
 
+// The same slab with sigma = 1 + dsigma_dT (T - 10) and T = x held on every particle: the
+// Marangoni force pulls the surface towards high tension with sigma's gradient times the area,
+// sum of F_x = dsigma/dx (the length of the two faces), and adds no normal force (the surface is
+// flat). Counted away from the periodic seam, where T jumps from 20 to 0.
+TEST(SurfaceTension, MarangoniForceOnAFlatSurfaceIsTheTensionGradientTimesTheArea) {
+  const double dsigma = -0.01;
+  const Scene sc = load_scene(test::config("laplace_drop.yaml"),
+                              {"domain.lo=[0, -10]", "domain.hi=[20, 20]", "domain.boundary=[periodic, open]",
+                               "bodies.0.shape={type: box, lo: [0, 0], hi: [20, 10]}",
+                               "materials.liquid.specific_heat=1", "materials.liquid.conductivity=1",
+                               "bodies.0.temperature={expression: \"x\"}", "bodies.0.hold_temperature=true",
+                               "effects.heat_conduction={}", "effects.surface_tension.dsigma_dT=" + std::to_string(dsigma),
+                               "effects.surface_tension.T_ref=10"});
+  auto sim = make_simulation(sc);
+  sim->setup();
+  const Particles& p = sim->state().p;
+  double fx = 0.0, worst_y = 0.0;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    if (p.x[i][0] < 5.0 || p.x[i][0] > 15.0) continue;
+    fx += p.m[i] * p.a[i][0];
+    worst_y = std::max(worst_y, std::abs(p.m[i] * p.a[i][1]));
+  }
+  // Two faces, 10 long each between x = 5 and 15.
+  std::printf("Marangoni on a flat slab: sum F_x %.6g against %.6g; worst |F_y| %.3g\n", fx, dsigma * 20.0, worst_y);
+  EXPECT_NEAR(fx, dsigma * 20.0, 0.02 * std::abs(dsigma) * 20.0);
+  EXPECT_LT(worst_y, 1e-12);
+}
+
 TEST(SurfaceTension, AllocatesItsFieldOnlyWhenListed) {
   const Scene with = load_scene(test::config("laplace_drop.yaml"));
   const Scene without = load_scene(test::config("laplace_drop.yaml"), {"!effects.surface_tension"});
@@ -169,6 +197,7 @@ TEST(SurfaceTension, Rules) {
   refused({"effects.surface_tension.materials=[oil]"}, "effects.surface_tension.materials");
   refused({"!effects.surface"}, "effects.surface_tension: needs effect 'surface'");
   refused({"!effects.pressure"}, "effects.surface_tension: needs effect 'pressure'");
+  refused({"effects.surface_tension.dsigma_dT=-0.01"}, "effects.surface_tension.dsigma_dT: needs temperatures");
   refused({"materials.oil={density: 1.0, sound_speed: 2.0}", "effects.surface_tension.materials=[oil]"},
           "effects.surface_tension: no free fluid body of its materials");
 }
