@@ -231,5 +231,54 @@ TEST(SurfaceTensionValidation, StaticSphereHasTheLaplacePressure) {
   EXPECT_LT(capillary, 1e-3);
 }
 
+#if RHEO_VALIDATION_LONG
+// Long form only (33 552 particles, about 3 minutes on 2 threads). A sphere of radius 20
+// spacings (cubic lattice, nu = 0.2) started in the n = 2 mode
+// (u = a (x, -y, 0)): the period against omega^2 = n (n - 1) (n + 2) sigma / (rho R^3) = 8 / R^3,
+// R the radius of the drop's volume at the start. Coarser drops are further off: +3.73 % at
+// radius 15 (the same function), +5.3 % at 10 (a scratch harness, against the lattice radius).
+TEST(SurfaceTensionValidation, Drop3DOscillatesInModeTwo) {
+  const double R0 = 20.0, omega0 = std::sqrt(8.0 / (R0 * R0 * R0)), a = 0.05 * omega0, T0 = 2.0 * M_PI / omega0;
+  const std::string L = std::to_string(1.6 * R0), A = std::to_string(a);
+  const Scene sc = load_scene(
+      test::config("drop_oscillation.yaml"),
+      {"dimension=3", "domain.boundary=[open, open, open]", "domain.lo=[-" + L + ", -" + L + ", -" + L + "]",
+       "domain.hi=[" + L + ", " + L + ", " + L + "]", "bodies.0.lattice={type: cubic, spacing: 1.0}",
+       "bodies.0.shape={type: sphere, center: [0, 0, 0], radius: " + std::to_string(R0) + "}",
+       "bodies.0.velocity={expression: [\"" + A + " * x\", \"-" + A + " * y\", \"0\"]}",
+       "time.end_time=" + std::to_string(2.2 * T0), "output.every_time=" + std::to_string(T0)});
+  double prev_q = 0.0, prev_t = 0.0, R = 0.0;
+  std::vector<double> zeros;
+  test::run(sc, [&](Simulation& s) {
+    const Particles& p = s.state().p;
+    Vec c = Vec::Zero();
+    double m = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      c += p.m[i] * p.x[i];
+      m += p.m[i];
+      volume += p.m[i] / p.rho[i];
+    }
+    c /= m;
+    if (R == 0.0) R = std::cbrt(3.0 * volume / (4.0 * M_PI));
+    double q = 0.0, r2 = 0.0;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      const Vec d = p.x[i] - c;
+      q += p.m[i] * (d[0] * d[0] - d[1] * d[1]);
+      r2 += p.m[i] * d.squaredNorm();
+    }
+    const double t = s.state().time, Q = q / r2;
+    if (t > 0.01 * T0 && prev_q * Q < 0.0) zeros.push_back(prev_t + (t - prev_t) * prev_q / (prev_q - Q));
+    prev_q = Q;
+    prev_t = t;
+  });
+  ASSERT_GE(zeros.size(), 4u);
+  const double period = 0.5 * (zeros[2] - zeros[0] + zeros[3] - zeros[1]), theory = 2.0 * M_PI / std::sqrt(8.0 / (R * R * R));
+  std::printf("3D oscillating drop, radius %g (R = %.3f): period %.2f against %.2f: %+.2f %%\n", R0, R, period, theory,
+              100.0 * (period / theory - 1.0));
+  EXPECT_LT(std::abs(period / theory - 1.0), 0.03);
+}
+
+#endif
+
 }  // namespace
 }  // namespace rheo
