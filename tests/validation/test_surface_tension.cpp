@@ -232,7 +232,7 @@ TEST(SurfaceTensionValidation, StaticSphereHasTheLaplacePressure) {
 }
 
 #if RHEO_VALIDATION_LONG
-// Long form only (33 552 particles, about 3 minutes on 2 threads). A sphere of radius 20
+// Long form only (33 552 particles, 141 s on 2 threads: +2.73 %). A sphere of radius 20
 // spacings (cubic lattice, nu = 0.2) started in the n = 2 mode
 // (u = a (x, -y, 0)): the period against omega^2 = n (n - 1) (n + 2) sigma / (rho R^3) = 8 / R^3,
 // R the radius of the drop's volume at the start. Coarser drops are further off: +3.73 % at
