@@ -8,7 +8,7 @@
 # sigma = 1 (force in 2D), so the time unit is sqrt(rho0 dx^3 / sigma).
 # Measured (tests/validation/test_surface_tension.cpp, the period between the zero crossings of
 # the quadrupole moment sum m (x^2 - y^2) / sum m r^2 against the period of the drop's volume
-# radius): +2.40 % at radius 20, +1.66 % at 30, +1.16 % at 40 spacings.
+# radius): +2.43 % at radius 20, +1.66 % at 30, +1.17 % at 40 spacings.
 title: Oscillating drop, capillary mode n = 2 (reduced units)
 dimension: 2
 domain:

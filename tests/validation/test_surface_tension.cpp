@@ -92,19 +92,29 @@ TEST(SurfaceTensionValidation, StaticDropHasTheLaplacePressure) {
 
 // ---- oscillating drop -------------------------------------------------------------------------
 // configs/drop_oscillation.yaml at radius R0: the period of the n = 2 mode against
-// omega^2 = 6 sigma / (rho R^3), R the radius of the drop's volume at the start.
+// omega^2 = 6 sigma / (rho R^3) in 2D, n (n - 1) (n + 2) sigma / (rho R^3) = 8 sigma / (rho R^3)
+// in 3D (a sphere from a cubic lattice), R the radius of the drop's volume at the start.
 struct Oscillation {
   double period, theory, radius;
 };
 
-Oscillation oscillating_drop(double R0) {
-  const double omega0 = std::sqrt(6.0 / (R0 * R0 * R0)), a = 0.05 * omega0, T0 = 2.0 * M_PI / omega0;
-  const std::string L = std::to_string(2.0 * R0), A = std::to_string(a);
-  const Scene sc = load_scene(test::config("drop_oscillation.yaml"),
-                              {"bodies.0.shape={type: disc, center: [0, 0], radius: " + std::to_string(R0) + "}",
-                               "domain.lo=[-" + L + ", -" + L + "]", "domain.hi=[" + L + ", " + L + "]",
-                               "bodies.0.velocity={expression: [\"" + A + " * x\", \"-" + A + " * y\"]}",
-                               "time.end_time=" + std::to_string(2.2 * T0), "output.every_time=" + std::to_string(T0)});
+Oscillation oscillating_drop(int dim, double R0) {
+  const double k = dim == 2 ? 6.0 : 8.0;  // omega^2 R^3 rho / sigma
+  const double omega0 = std::sqrt(k / (R0 * R0 * R0)), a = 0.05 * omega0, T0 = 2.0 * M_PI / omega0;
+  const std::string L = std::to_string((dim == 2 ? 2.0 : 1.6) * R0), A = std::to_string(a), r = std::to_string(R0);
+  std::vector<std::string> sets = {"time.end_time=" + std::to_string(2.2 * T0), "output.every_time=" + std::to_string(T0)};
+  if (dim == 2) {
+    sets.insert(sets.end(), {"bodies.0.shape={type: disc, center: [0, 0], radius: " + r + "}",
+                             "domain.lo=[-" + L + ", -" + L + "]", "domain.hi=[" + L + ", " + L + "]",
+                             "bodies.0.velocity={expression: [\"" + A + " * x\", \"-" + A + " * y\"]}"});
+  } else {
+    sets.insert(sets.end(), {"dimension=3", "domain.boundary=[open, open, open]",
+                             "domain.lo=[-" + L + ", -" + L + ", -" + L + "]", "domain.hi=[" + L + ", " + L + ", " + L + "]",
+                             "bodies.0.lattice={type: cubic, spacing: 1.0}",
+                             "bodies.0.shape={type: sphere, center: [0, 0, 0], radius: " + r + "}",
+                             "bodies.0.velocity={expression: [\"" + A + " * x\", \"-" + A + " * y\", \"0\"]}"});
+  }
+  const Scene sc = load_scene(test::config("drop_oscillation.yaml"), sets);
   double prev_q = 0.0, prev_t = 0.0, R = 0.0;
   std::vector<double> zeros;
   test::run(sc, [&](Simulation& s) {
@@ -117,7 +127,7 @@ Oscillation oscillating_drop(double R0) {
       volume += p.m[i] / p.rho[i];
     }
     c /= m;
-    if (R == 0.0) R = std::sqrt(volume / M_PI);
+    if (R == 0.0) R = dim == 2 ? std::sqrt(volume / M_PI) : std::cbrt(3.0 * volume / (4.0 * M_PI));
     double q = 0.0, r2 = 0.0;
     for (std::size_t i = 0; i < p.n_local; ++i) {
       const Vec d = p.x[i] - c;
@@ -131,19 +141,18 @@ Oscillation oscillating_drop(double R0) {
   });
   EXPECT_GE(zeros.size(), 4u) << "radius " << R0;
   if (zeros.size() < 4) return {0.0, 1.0, R};
-  // Two full periods between the first and the fifth crossing, when the run reaches it.
-  const std::size_t last = zeros.size() >= 5 ? 4 : 2;
-  const double period = (zeros[last] - zeros[0]) / (0.5 * static_cast<double>(last));
-  return {period, 2.0 * M_PI / std::sqrt(6.0 / (R * R * R)), R};
+  // The mean of the two full periods between crossings 0-2 and 1-3.
+  const double period = 0.5 * (zeros[2] - zeros[0] + zeros[3] - zeros[1]);
+  return {period, 2.0 * M_PI / std::sqrt(k / (R * R * R)), R};
 }
 
-// The period converges to the theory as the drop is resolved: +2.40 % at radius 20, +1.66 % at
-// 30, +1.16 % at 40 spacings (the shape's amplitude 5 % of R, nu = 0.2; the viscous shift of the
+// The period converges to the theory as the drop is resolved: +2.43 % at radius 20, +1.66 % at
+// 30, +1.17 % at 40 spacings (the shape's amplitude 5 % of R, nu = 0.2; the viscous shift of the
 // period, (gamma / omega)^2 / 2 with gamma = 2 n (n - 1) nu / R^2, is 0.3 % at R = 20).
 TEST(SurfaceTensionValidation, DropOscillatesInModeTwo) {
   double previous = 1.0;
   for (double R0 : {20.0, 30.0, 40.0}) {
-    const Oscillation o = oscillating_drop(R0);
+    const Oscillation o = oscillating_drop(2, R0);
     const double error = o.period / o.theory - 1.0;
     std::printf("oscillating drop, radius %g (R = %.3f): period %.2f against %.2f: %+.2f %%\n", R0, o.radius, o.period,
                 o.theory, 100.0 * error);
@@ -238,46 +247,11 @@ TEST(SurfaceTensionValidation, StaticSphereHasTheLaplacePressure) {
 // R the radius of the drop's volume at the start. Coarser drops are further off: +3.73 % at
 // radius 15 (the same function), +5.3 % at 10 (a scratch harness, against the lattice radius).
 TEST(SurfaceTensionValidation, Drop3DOscillatesInModeTwo) {
-  const double R0 = 20.0, omega0 = std::sqrt(8.0 / (R0 * R0 * R0)), a = 0.05 * omega0, T0 = 2.0 * M_PI / omega0;
-  const std::string L = std::to_string(1.6 * R0), A = std::to_string(a);
-  const Scene sc = load_scene(
-      test::config("drop_oscillation.yaml"),
-      {"dimension=3", "domain.boundary=[open, open, open]", "domain.lo=[-" + L + ", -" + L + ", -" + L + "]",
-       "domain.hi=[" + L + ", " + L + ", " + L + "]", "bodies.0.lattice={type: cubic, spacing: 1.0}",
-       "bodies.0.shape={type: sphere, center: [0, 0, 0], radius: " + std::to_string(R0) + "}",
-       "bodies.0.velocity={expression: [\"" + A + " * x\", \"-" + A + " * y\", \"0\"]}",
-       "time.end_time=" + std::to_string(2.2 * T0), "output.every_time=" + std::to_string(T0)});
-  double prev_q = 0.0, prev_t = 0.0, R = 0.0;
-  std::vector<double> zeros;
-  test::run(sc, [&](Simulation& s) {
-    const Particles& p = s.state().p;
-    Vec c = Vec::Zero();
-    double m = 0.0, volume = 0.0;
-    for (std::size_t i = 0; i < p.n_local; ++i) {
-      c += p.m[i] * p.x[i];
-      m += p.m[i];
-      volume += p.m[i] / p.rho[i];
-    }
-    c /= m;
-    if (R == 0.0) R = std::cbrt(3.0 * volume / (4.0 * M_PI));
-    double q = 0.0, r2 = 0.0;
-    for (std::size_t i = 0; i < p.n_local; ++i) {
-      const Vec d = p.x[i] - c;
-      q += p.m[i] * (d[0] * d[0] - d[1] * d[1]);
-      r2 += p.m[i] * d.squaredNorm();
-    }
-    const double t = s.state().time, Q = q / r2;
-    if (t > 0.01 * T0 && prev_q * Q < 0.0) zeros.push_back(prev_t + (t - prev_t) * prev_q / (prev_q - Q));
-    prev_q = Q;
-    prev_t = t;
-  });
-  ASSERT_GE(zeros.size(), 4u);
-  const double period = 0.5 * (zeros[2] - zeros[0] + zeros[3] - zeros[1]), theory = 2.0 * M_PI / std::sqrt(8.0 / (R * R * R));
-  std::printf("3D oscillating drop, radius %g (R = %.3f): period %.2f against %.2f: %+.2f %%\n", R0, R, period, theory,
-              100.0 * (period / theory - 1.0));
-  EXPECT_LT(std::abs(period / theory - 1.0), 0.03);
+  const Oscillation o = oscillating_drop(3, 20.0);
+  std::printf("3D oscillating drop, radius 20 (R = %.3f): period %.2f against %.2f: %+.2f %%\n", o.radius, o.period,
+              o.theory, 100.0 * (o.period / o.theory - 1.0));
+  EXPECT_LT(std::abs(o.period / o.theory - 1.0), 0.03);
 }
-
 #endif
 
 }  // namespace
