@@ -40,6 +40,12 @@
 // particles ended buried and the mean curvature read 0.78 / R; with the mean curvature as a
 // force on the surface and only the rest pairwise, a settled drop stays settled but a lattice
 // start does not settle.
+//
+// Marangoni (dsigma_dT != 0): sigma_i = max(0, sigma + dsigma_dT (T_i - T_ref)) in the normal
+// force, and each particle acted on gets A_i (I - n_i n_i) dsigma_dT grad T_i along the surface,
+// grad T_i = B_i^-1 sum_j V_j (T_j - T_i) grad W_ij over the fluid neighbours of the chosen
+// materials, B_i = sum_j V_j grad W_ij (x_j - x_i)^T (exact for a linear T where the kernel is
+// cut). It is not taken back: a tension gradient does push the liquid along a wall.
 #include <vector>
 
 #include "solver/effect.hpp"
