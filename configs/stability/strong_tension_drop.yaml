@@ -11,6 +11,10 @@
 # energy sigma 2 pi R and at the end below 0.2 of its peak; the drop's centre-of-mass speed below
 # 5e-3 sqrt(sigma / (rho dx)); the mean pressure
 # within R/2 of the centre, averaged over the last quarter of the run, within 5 % of sigma / R.
+# The recipe under test for Oh < 0.1: the reconstructed artificial viscosity (coefficient 1),
+# which damps the particle-scale noise the fitted curvature feeds into the drop's shape modes
+# (without it this drop breaks up near t = 400; tests/stability/README.md) and leaves the n = 2
+# oscillation's period within 0.35 % and its decay unchanged (configs/README.md, surface_tension).
 # Short form: 3000 steps (t = 190, about 7 periods of the n = 6 capillary mode). Long form
 # (RHEO_STABILITY_LONG=1): 30000 steps.
 title: Stability - strong surface tension, low viscosity (reduced units)
@@ -39,6 +43,7 @@ effects:
   viscosity: {}
   surface: {}
   surface_tension: {sigma: 1.0}
+  artificial_viscosity: {coefficient: 1.0}
 time:
   dt: 0.1
   adaptive: true
