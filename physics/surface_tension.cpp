@@ -335,6 +335,9 @@ EffectSpec surface_tension_spec() {
               "needs effect 'pressure': the fluid's pressure is what balances the tension"},
              {"`surface_tension`, and no free fluid body of its materials", "`effects.surface_tension`",
               "no free fluid body of its materials: there is no free surface to act on"},
+             {"`surface_tension` with an `rk` kernel", "`effects.surface_tension`",
+              "needs a plain kernel (kernel.type quintic or wendland_c4): its force is balanced by the plain-kernel "
+              "pressure gradient across the surface band, and with reproducing kernels the drop does not hold still"},
              {"`surface_tension` with `dsigma_dT`, and no thermal effect", "`effects.surface_tension.dsigma_dT`",
               "needs temperatures: add a thermal effect (heat_conduction, heating, surface_heat or phase_change)"}};
   s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
@@ -347,6 +350,12 @@ EffectSpec surface_tension_spec() {
       return b.motion == Motion::free && b.phase == Phase::fluid && picks(chosen, b.material);
     });
     if (!any) r.add("effects.surface_tension", "no free fluid body of its materials: there is no free surface to act on");
+    // Measured on configs/laplace_drop.yaml: KE 0.039 at t = 580 with rk1 (6e-8 with the quintic
+    // kernel), and with rk0 a particle leaves the domain at t = 515.
+    if (sc.rk_order >= 0)
+      r.add("effects.surface_tension",
+            "needs a plain kernel (kernel.type quintic or wendland_c4): its force is balanced by the plain-kernel "
+            "pressure gradient across the surface band, and with reproducing kernels the drop does not hold still");
     if (o.number("dsigma_dT") != 0.0 && !sc.has("heat_conduction") && !sc.has("heating") && !sc.has("surface_heat") &&
         !sc.has("phase_change"))
       r.add("effects.surface_tension.dsigma_dT",

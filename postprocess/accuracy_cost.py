@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Accuracy-cost study: what accuracy costs in time (issue 5).
 
-For the Taylor-Green vortex, Poiseuille flow, the one-phase Stefan problem and the water dam
-break it runs a ladder of resolutions x kernels (quintic, wendland_c4, rk0, rk1, rk2) at the
+For each problem in PROBLEMS (the Taylor-Green vortex, Poiseuille flow, the one-phase Stefan
+problem, a slab heated through its faces, the water dam break, gallium melting, the oscillating
+drop) it runs a ladder of resolutions x kernels (quintic, wendland_c4, rk0, rk1, rk2, or the
+problem's own list) at the
 scene's options, and at the middle resolution the options (density by summation instead of
 continuity, shifting on/off, adaptive/fixed dt). Each run's error against the exact solution or
 the experiment (docs/design/VALIDATION.md), wall time, particle-steps per second and peak memory
@@ -366,8 +368,51 @@ class Gallium:
         return 100.0 * max(abs(np.interp(t, tau, melted) / v - 1.0) for t, v in ref if 0.005 <= t <= 0.07)
 
 
+class OscillatingDrop:
+    """configs/drop_oscillation.yaml: a drop of radius 30 in its n = 2 capillary mode, resolved by n
+    particles per radius, against omega^2 = 6 sigma / (rho R^3) of the radius of its volume: the
+    period from the zero crossings of the quadrupole moment (frames every T / 60, two periods)."""
+    name, label = "drop_oscillation", "oscillating drop, n = 2, radius 30, two periods"
+    resolutions = [20, 30, 40]  # particles per radius
+    kernels = ["quintic", "wendland_c4"]  # surface_tension refuses the rk kernels
+    metric = "period error vs omega^2 = 6 sigma / (rho R^3) (%)"
+    options = ["summation", "shifting", "fixed_dt"]
+    target = 3.0  # %, the acceptance of the oscillating drop
+    R0 = 30.0
+
+    def scene(self, n, kernel, opts):
+        sc = load("drop_oscillation.yaml")
+        s = self.R0 / n
+        b = sc["bodies"][0]
+        b["lattice"] = {"type": "hex", "number_density": 1.0 / (s * s)}
+        b["mass"] = s * s
+        T0 = 2 * math.pi / math.sqrt(6.0 / self.R0 ** 3)
+        set_kernel(sc, kernel, s)
+        sc["time"]["dt"] = 0.1 * s
+        sc["time"]["end_time"] = 2.2 * T0
+        sc["output"] = {"every_time": T0 / 60.0, "thermo_every": 100, "fields": ["velocity", "density"]}
+        # The capillary bound at the spacing s: 0.25 sqrt(rho s^3 / (2 pi sigma)); half of it.
+        apply_options(sc, opts, 0.125 * math.sqrt(s ** 3 / (2 * math.pi)))
+        return sc
+
+    def error(self, out, n):
+        fr = frames(out)
+        volume = np.sum(1.0 / fr[0][2]["density"]) * (self.R0 / n) ** 2  # m / rho, m = s^2
+        R = math.sqrt(volume / math.pi)
+        t = np.array([f[0] for f in fr])
+        q = []
+        for _, x, _ in fr:
+            d = x[:, :2] - x[:, :2].mean(axis=0)
+            q.append(np.sum(d[:, 0] ** 2 - d[:, 1] ** 2) / np.sum(d ** 2))
+        q = np.array(q)
+        k = np.nonzero((q[:-1] * q[1:] < 0) & (t[:-1] > 1.0))[0]
+        zeros = t[k] + (t[k + 1] - t[k]) * q[k] / (q[k] - q[k + 1])
+        period = 0.5 * (zeros[2] - zeros[0] + zeros[3] - zeros[1])
+        return 100.0 * abs(period / (2 * math.pi / math.sqrt(6.0 / R ** 3)) - 1.0)
+
+
 SPACING_LADDERS = ("stefan", "surface_flux")  # ladders given as spacings, reported as 1 / spacing
-PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium()]
+PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium(), OscillatingDrop()]
 
 
 def study(args):
@@ -418,14 +463,15 @@ def study(args):
 
 def effect_costs(args):
     """Stage timers of the main melt scene, the bonded ice drop, the fluid-only dam break, a radiating
-    melt, the cavity, an anchored solid melting with a temperature-dependent viscosity, and the 3D
-    melt."""
+    melt, the cavity, an anchored solid melting with a temperature-dependent viscosity, the 3D
+    melt, and a drop under surface tension."""
     out = {}
     for name, sets in (("melt.yaml", ["time.end_time=0.5"]), ("ice_drop.yaml", ["time.steps=3000"]),
                        ("dam_break.yaml", ["time.steps=1500"]),
                        ("stability/radiating_splash.yaml", ["time.steps=1500"]),
                        ("cavity_convection.yaml", ["time.end_time=0.03"]),
-                       ("stability/melting_wall.yaml", ["time.steps=3000"]), ("melt_3d.yaml", ["time.end_time=0.1"])):
+                       ("stability/melting_wall.yaml", ["time.steps=3000"]), ("melt_3d.yaml", ["time.end_time=0.1"]),
+                       ("drop_oscillation.yaml", ["time.end_time=200"])):
         d = os.path.join(args.out, "costs", name.split(".")[0])
         cmd = [args.rheo, "run", os.path.join(ROOT, "configs", name), "-o", d, "--force", "-q", "--no-progress",
                "--threads", str(args.threads)]
@@ -600,7 +646,8 @@ def report(args, csv_path, costs, builds=None):
                   "conduction, buoyancy) and of `configs/stability/melting_wall.yaml` (3000 steps: an anchored solid "
                   "melting into a buoyant melt whose viscosity is Arrhenius with a mushy zone, conduction with the "
                   "held walls mirrored) and of `configs/melt_3d.yaml` (to t = 0.1, about 280 steps: the same physics as "
-                  "`ice_in_water.yaml` in 3D, 110 592 particles), in microseconds per particle-step. A stage that "
+                  "`ice_in_water.yaml` in 3D, 110 592 particles) and of `configs/drop_oscillation.yaml` (to t = 200: "
+                  "fluid, surface detection, surface tension), in microseconds per particle-step. A stage that "
                   "is not in a scene does not appear in its table: it is not run, and its fields are not allocated "
                   "(`Engine.SceneWithoutEffectsDriftsAndAllocatesNothingElse`, and the no-thermal-fields test).\n")
         names = []
@@ -644,7 +691,7 @@ def main():
     ap.add_argument("--docs-dir", default=os.path.join(ROOT, "docs"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="two resolutions per ladder (a smoke test)")
-    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break gallium)")
+    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break gallium drop_oscillation)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from OUT/study.csv")
     ap.add_argument("--keep", action="store_true", help="keep the runs' frames")
     args = ap.parse_args()

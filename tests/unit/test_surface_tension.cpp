@@ -197,6 +197,8 @@ TEST(SurfaceTension, Rules) {
   refused({"effects.surface_tension.materials=[oil]"}, "effects.surface_tension.materials");
   refused({"!effects.surface"}, "effects.surface_tension: needs effect 'surface'");
   refused({"!effects.pressure"}, "effects.surface_tension: needs effect 'pressure'");
+  refused({"kernel.type=rk1"}, "effects.surface_tension: needs a plain kernel");
+  refused({"kernel.type=rk0"}, "effects.surface_tension: needs a plain kernel");
   refused({"effects.surface_tension.dsigma_dT=-0.01"}, "effects.surface_tension.dsigma_dT: needs temperatures");
   refused({"materials.oil={density: 1.0, sound_speed: 2.0}", "effects.surface_tension.materials=[oil]"},
           "effects.surface_tension: no free fluid body of its materials");
