@@ -58,6 +58,7 @@ add_library(rheo_core
   physics/walls.cpp
   physics/surface.cpp
   physics/surface_tension.cpp
+  physics/oxide_skin.cpp
   physics/shifting.cpp
   physics/body_force.cpp
   physics/thermal.cpp

@@ -37,6 +37,7 @@ template <> struct Layout<Mat> { static hid_t type() { return H5T_NATIVE_DOUBLE;
 template <> struct Layout<RKCoefficients> { static hid_t type() { return H5T_NATIVE_DOUBLE; } static constexpr int n = 40; };
 // Bond lists as raw bytes of this build's layout; the element size is checked on reading.
 template <> struct Layout<BondList> { static hid_t type() { return H5T_NATIVE_UINT8; } static constexpr int n = sizeof(BondList); };
+template <> struct Layout<SkinList> { static hid_t type() { return H5T_NATIVE_UINT8; } static constexpr int n = sizeof(SkinList); };
 
 static_assert(sizeof(Vec) == 3 * sizeof(double) && sizeof(Mat) == 9 * sizeof(double) &&
                   sizeof(RKCoefficients) == 40 * sizeof(double),

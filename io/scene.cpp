@@ -1132,6 +1132,7 @@ class SceneReader {
     std::vector<std::string> default_fields = {"velocity", "density", "pressure", "phase", "material", "id"};
     if (thermal) default_fields.insert(default_fields.end(), {"temperature", "energy", "liquid_fraction"});
     if (facts.needs(Field::bonds)) default_fields.push_back("bond_count");
+    if (facts.needs(Field::skin)) default_fields.push_back("skin_count");
     sc.output.fields = r.strings("fields", default_fields);
     sc.output.bonds_as_lines = r.boolean("bonds_as_lines", false);
     sc.output.pieces_per_rank = r.choice("vtu_pieces", {"one", "per_rank"}, "one") == "per_rank";
@@ -1151,7 +1152,8 @@ class SceneReader {
       c.finish();
       o["checkpoint"] = co;
     }
-    r.require(!sc.output.bonds_as_lines || facts.needs(Field::bonds), "bonds_as_lines", "needs effect 'bonds'");
+    r.require(!sc.output.bonds_as_lines || facts.needs(Field::bonds) || facts.needs(Field::skin), "bonds_as_lines",
+              "needs effect 'bonds' or 'oxide_skin'");
     for (const auto& f : sc.output.fields) {
       const auto& known = known_output_fields();
       if (std::find(known.begin(), known.end(), f) == known.end()) {

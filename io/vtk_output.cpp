@@ -112,6 +112,12 @@ const FrameField kFrameFields[] = {
      }},
     {"bond_count", 1, true, [](const Particles& p, Mats) { return !p.bonds.empty(); },
      [](const Particles& p, Mats, std::size_t i, int) { return static_cast<double>(p.bonds[i].count); }},
+    {"skin_count", 1, true, [](const Particles& p, Mats) { return !p.skin.empty(); },
+     [](const Particles& p, Mats, std::size_t i, int) {
+       int n = 0;
+       for (int k = 0; k < p.skin[i].count; ++k) n += p.skin[i].rest[static_cast<std::size_t>(k)] > 0.0;
+       return static_cast<double>(n);
+     }},
 };
 }  // namespace
 
@@ -203,30 +209,40 @@ void write_bonds_vtu(const std::string& path, const Particles& p, double time, c
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkDoubleArray> rest;
   rest->SetName("rest_length");
+  vtkNew<vtkIntArray> kind;
+  kind->SetName("kind");
   vtkNew<vtkTypeInt64Array> ids;
   ids->SetName("id");
-  for (std::size_t i = 0; i < n && !p.bonds.empty(); ++i) {
-    const BondList& l = p.bonds[i];
-    for (int k = 0; k < l.count; ++k) {
-      const std::int64_t partner = l.partner[static_cast<std::size_t>(k)];
-      if (partner < p.id[i]) continue;  // each bond once
-      const auto j = static_cast<std::size_t>(index[static_cast<std::size_t>(partner)]);
-      Vec xj = p.x[j];
-      for (int a = 0; a < 3; ++a)
-        if (period[a] > 0.0) xj[a] -= period[a] * std::round((xj[a] - p.x[i][a]) / period[a]);
-      const vtkIdType a = pts->InsertNextPoint(p.x[i].data());
-      const vtkIdType b = pts->InsertNextPoint(xj.data());
-      ids->InsertNextValue(p.id[i]);
-      ids->InsertNextValue(partner);
-      const vtkIdType cell[2] = {a, b};
-      lines->InsertNextCell(2, cell);
-      rest->InsertNextValue(l.rest[static_cast<std::size_t>(k)]);
+  // Each bond once: from the end with the smaller id, or from the only end that holds it (a
+  // skin bond to a wall). Forming skin bonds (rest length 0) are not drawn.
+  auto draw = [&](const auto& lists, int which) {
+    for (std::size_t i = 0; i < n && !lists.empty(); ++i) {
+      const auto& l = lists[i];
+      for (int k = 0; k < l.count; ++k) {
+        const std::int64_t partner = l.partner[static_cast<std::size_t>(k)];
+        const double r0 = l.rest[static_cast<std::size_t>(k)];
+        if (r0 <= 0.0) continue;
+        const auto j = static_cast<std::size_t>(index[static_cast<std::size_t>(partner)]);
+        if (partner < p.id[i] && lists[j].find(p.id[i]) >= 0) continue;
+        Vec xj = p.x[j];
+        for (int a = 0; a < 3; ++a)
+          if (period[a] > 0.0) xj[a] -= period[a] * std::round((xj[a] - p.x[i][a]) / period[a]);
+        const vtkIdType cell[2] = {pts->InsertNextPoint(p.x[i].data()), pts->InsertNextPoint(xj.data())};
+        ids->InsertNextValue(p.id[i]);
+        ids->InsertNextValue(partner);
+        lines->InsertNextCell(2, cell);
+        rest->InsertNextValue(r0);
+        kind->InsertNextValue(which);
+      }
     }
-  }
+  };
+  draw(p.bonds, 0);
+  draw(p.skin, 1);
   grid->SetPoints(pts);
   grid->SetCells(VTK_LINE, lines);
   grid->GetPointData()->AddArray(ids);
   grid->GetCellData()->AddArray(rest);
+  grid->GetCellData()->AddArray(kind);
   write_grid(path, grid, time);
 }
 

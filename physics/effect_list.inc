@@ -5,7 +5,7 @@
 //
 // Pre-force order matters: density, then RK moments (they need volumes), then P, then the wall
 // state (needs fluid P), gradients, T from e, surface, surface tension's curvature (needs the
-// surface particles and normals), viscosity (needs grad v). Force effects
+// surface particles and normals), the oxide skin's bonds (needs the surface particles), viscosity (needs grad v). Force effects
 // run after every pre-force one. Continuity joins the drift after shifting, whose gradient pass
 // it reads; phase change after shifting (MODEL.md step 4); bonds after phase change, to react to
 // what froze or melted in the step. RHEO_WITH_THERMAL_SOLIDS=0 (CMake RHEO_WITH_THERMAL_SOLIDS=OFF)
@@ -20,6 +20,7 @@ RHEO_EFFECT(temperature)
 #endif
 RHEO_EFFECT(surface)
 RHEO_EFFECT(surface_tension)
+RHEO_EFFECT(oxide_skin)
 RHEO_EFFECT(viscosity)
 RHEO_EFFECT(artificial_viscosity)
 RHEO_EFFECT(fluid_forces)

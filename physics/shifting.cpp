@@ -28,7 +28,7 @@ void Shifting::shift_velocity(State& st) {
     Particles& p;
     KernelGradient k;  // its plain factor and value: the list's stored kernel values
     double h, w_ref;
-    bool have_surface;
+    bool have_surface, have_skin;  // a particle in a formed oxide skin is not shifted
     struct Acc {
       V dv = V::Zero();
       double speed = 0.0;
@@ -37,7 +37,7 @@ void Shifting::shift_velocity(State& st) {
     Acc start(std::size_t i) const {
       Acc a;
       a.eligible = p.phase[i] == Phase::fluid && p.motion[i] == Motion::free &&
-                   !(have_surface && p.surface[i] == SurfaceClass::splash);
+                   !(have_surface && p.surface[i] == SurfaceClass::splash) && !(have_skin && p.skin[i].formed());
       if (a.eligible) a.speed = p.v[i].norm();
       return a;
     }
@@ -57,7 +57,7 @@ void Shifting::shift_velocity(State& st) {
   };
   const double h = st.kernel.support();
   Hook hook{st.p, KernelGradient::plain_kernel(st.kernel, st.neighbors), h, st.kernel.W(h / 3.0),
-            !st.p.surface.empty()};
+            !st.p.surface.empty(), !st.p.skin.empty()};
   gradients_.compute<D>(st, hook);
 }
 

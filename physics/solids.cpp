@@ -45,10 +45,8 @@ BondLaw pair_law(const BondSettings& s, int a, int b) {
 }
 }  // namespace
 
-void Bonds::rebuild_index(const State& st) {
-  // Every copy of each id (the owned particle, its periodic images, another rank's particle in
-  // the halo), chained from first_[id] through next_[k].
-  const Particles& p = st.p;
+void PartnerIndex::rebuild(const Particles& p) {
+  // Every copy of each id, chained from first_[id] through next_[k].
   std::int64_t max_id = -1;
   for (std::size_t k = 0; k < p.size(); ++k) max_id = std::max(max_id, p.id[k]);
   first_.assign(static_cast<std::size_t>(max_id + 1), -1);
@@ -60,22 +58,24 @@ void Bonds::rebuild_index(const State& st) {
   }
 }
 
-std::int64_t Bonds::partner(const State& st, std::size_t i, std::int64_t id) const {
-  // The copy of the partner nearest to i, if it is within the support radius: within it, every
-  // rank holds a copy (the halo's reach), so a bond stretched beyond it breaks the same way on
-  // any number of ranks.
+std::int64_t PartnerIndex::nearest(const Particles& p, std::size_t i, std::int64_t id, double reach) const {
   if (id < 0 || static_cast<std::size_t>(id) >= first_.size()) return -1;
-  const double reach2 = st.kernel.support() * st.kernel.support();
   std::int64_t best = -1;
-  double best2 = reach2;
+  double best2 = reach * reach;
   for (std::int64_t k = first_[static_cast<std::size_t>(id)]; k >= 0; k = next_[static_cast<std::size_t>(k)]) {
-    const double d2 = (st.p.x[i] - st.p.x[static_cast<std::size_t>(k)]).squaredNorm();
+    const double d2 = (p.x[i] - p.x[static_cast<std::size_t>(k)]).squaredNorm();
     if (d2 < best2) {
       best2 = d2;
       best = k;
     }
   }
   return best;
+}
+
+std::int64_t Bonds::partner(const State& st, std::size_t i, std::int64_t id) const {
+  // Within the support radius every rank holds a copy (the halo's reach), so a bond stretched
+  // beyond it breaks the same way on any number of ranks.
+  return index_.nearest(st.p, i, id, st.kernel.support());
 }
 
 void Bonds::add_bond(Particles& p, std::size_t i, std::size_t j, double r0) const {
@@ -100,14 +100,6 @@ void Bonds::add_bond(Particles& p, std::size_t i, std::size_t j, double r0) cons
   l.partner[static_cast<std::size_t>(k)] = id;
   l.rest[static_cast<std::size_t>(k)] = r0;
   ++l.count;
-}
-
-void Bonds::remove_bond(BondList& l, int k) {
-  for (int m = k; m + 1 < l.count; ++m) {
-    l.partner[static_cast<std::size_t>(m)] = l.partner[static_cast<std::size_t>(m + 1)];
-    l.rest[static_cast<std::size_t>(m)] = l.rest[static_cast<std::size_t>(m + 1)];
-  }
-  --l.count;
 }
 
 void Bonds::bond_to_neighbours(State& st, std::size_t i, Partners which) const {
@@ -152,7 +144,7 @@ void Bonds::post_drift(State& st) {
   // bond_phase holds every particle's phase as of the last bonding (the halo copies too, from
   // the last refresh); the refresh brings the halo the phases phase change has just set.
   st.halo.refresh(p, *st.comm);
-  rebuild_index(st);
+  index_.rebuild(st.p);
   // Each owned particle updates its own list: a particle that melted drops its bonds, a solid
   // one drops those to partners that melted, and a particle that froze bonds (stress-free) to
   // every solid neighbour within both radii, as every solid particle does to a neighbour that
@@ -166,7 +158,7 @@ void Bonds::post_drift(State& st) {
     }
     for (int k = l.count; k-- > 0;) {
       const std::int64_t j = partner(st, i, l.partner[static_cast<std::size_t>(k)]);
-      if (j >= 0 && p.phase[static_cast<std::size_t>(j)] == Phase::fluid) remove_bond(l, k);
+      if (j >= 0 && p.phase[static_cast<std::size_t>(j)] == Phase::fluid) l.erase(k);
     }
     bond_to_neighbours(st, i, changed ? Partners::every_solid : Partners::frozen_now);
   }
@@ -175,7 +167,7 @@ void Bonds::post_drift(State& st) {
 
 void Bonds::force(State& st) {
   Particles& p = st.p;
-  rebuild_index(st);
+  index_.rebuild(st.p);
   std::size_t broken = 0;
 #pragma omp parallel for schedule(static) reduction(+ : broken)
   for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(p.n_local); ++ii) {
@@ -191,7 +183,7 @@ void Bonds::force(State& st) {
       const BondLaw law = pair_law(s_, p.material[i], jj >= 0 ? p.material[j] : p.material[i]);
       // For good (both ends see the same strain); a partner beyond the support radius too.
       if (jj < 0 || law.breaks(r, l.rest[kk])) {
-        remove_bond(l, k);
+        l.erase(k);
         ++broken;
         continue;
       }

@@ -57,6 +57,18 @@ struct ContactTable {
   void mix(bool arithmetic_cutoff);
 };
 
+// Every copy of each particle id in the store (the owned particle, its periodic images, another
+// rank's particle in the halo), to find a bond's partner by id after reordering.
+class PartnerIndex {
+ public:
+  void rebuild(const Particles& p);
+  // The copy of particle `id` nearest to particle i within `reach`, or -1.
+  std::int64_t nearest(const Particles& p, std::size_t i, std::int64_t id, double reach) const;
+
+ private:
+  std::vector<std::int64_t> first_, next_;
+};
+
 struct BondSettings {
   std::vector<BondLaw> laws;        // per material
   std::vector<double> bond_radius;  // per material
@@ -89,18 +101,16 @@ class Bonds final : public Effect {
   double c_spring = 0.1;
 
  private:
-  void rebuild_index(const State& st);
   // The index of the copy of particle `id` nearest to owned particle i within the support
-  // radius, or -1 (rebuild_index first).
+  // radius, or -1 (index_.rebuild first).
   std::int64_t partner(const State& st, std::size_t i, std::int64_t id) const;
   void add_bond(Particles& p, std::size_t i, std::size_t j, double r0) const;
-  static void remove_bond(BondList& l, int k);
   // Adds to i's list the solid neighbours within both bond radii: of i's initial body (at
   // setup), every one (i froze), or those that froze this step.
   enum class Partners { same_body, every_solid, frozen_now };
   void bond_to_neighbours(State& st, std::size_t i, Partners which) const;
   BondSettings s_;
-  std::vector<std::int64_t> first_, next_;  // copies of each id (rebuild_index)
+  PartnerIndex index_;
   std::size_t broken_ = 0;
 };
 

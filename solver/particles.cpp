@@ -24,6 +24,7 @@ bool Particles::has(Field f) const {
     case Field::bonds: return bonds.capacity() > 0;
     case Field::bond_phase: return bond_phase.capacity() > 0;
     case Field::curvature: return curvature.capacity() > 0;
+    case Field::skin: return skin.capacity() > 0;
   }
   return false;
 }
@@ -44,6 +45,7 @@ const char* field_name(Field f) {
     case Field::bonds: return "bonds";
     case Field::bond_phase: return "bond_phase";
     case Field::curvature: return "curvature (kappa)";
+    case Field::skin: return "skin (oxide-skin bonds, depth)";
   }
   return "?";
 }
@@ -90,6 +92,7 @@ void Particles::allocate(Field f) {
     case Field::bonds: alloc(bonds, n, BondList{}); break;
     case Field::bond_phase: alloc(bond_phase, n, Phase::fluid); break;
     case Field::curvature: alloc(curvature, n, 0.0); break;
+    case Field::skin: alloc(skin, n, SkinList{}); break;
   }
 }
 
@@ -216,6 +219,16 @@ std::size_t Particles::unpack(const char* in, std::size_t count, std::size_t at,
   return read;
 }
 
+namespace {
+// Deletes from each list the entries whose partner id is in `gone` (sorted).
+template <class List>
+void drop_partners(std::vector<List>& lists, const std::vector<std::int64_t>& gone) {
+  for (List& l : lists)
+    for (int k = l.count; k-- > 0;)
+      if (std::binary_search(gone.begin(), gone.end(), l.partner[static_cast<std::size_t>(k)])) l.erase(k);
+}
+}  // namespace
+
 void Particles::keep_owned(const std::vector<std::size_t>& keep) {
   std::vector<std::int64_t> gone;
   for (std::size_t i = 0, k = 0; i < n_local; ++i) {
@@ -223,19 +236,9 @@ void Particles::keep_owned(const std::vector<std::size_t>& keep) {
     else gone.push_back(id[i]);
   }
   take_owned(keep);
-  if (bonds.empty()) return;
   std::sort(gone.begin(), gone.end());
-  for (BondList& l : bonds)
-    for (int k = 0; k < l.count;) {
-      const auto kk = static_cast<std::size_t>(k);
-      if (!std::binary_search(gone.begin(), gone.end(), l.partner[kk])) {
-        ++k;
-        continue;
-      }
-      l.partner[kk] = l.partner[static_cast<std::size_t>(l.count - 1)];
-      l.rest[kk] = l.rest[static_cast<std::size_t>(l.count - 1)];
-      --l.count;
-    }
+  drop_partners(bonds, gone);
+  drop_partners(skin, gone);
 }
 
 void Particles::copy_to_halo(const std::vector<std::size_t>& src, const std::vector<Vec>& shift_by) {

@@ -32,6 +32,7 @@ enum class Field {
   bonds,          // bond lists (partner ids and rest lengths)
   bond_phase,     // the phase each particle's bonds were last updated for (what froze or melted)
   curvature,      // kappa, the free surface's curvature (surface_tension)
+  skin,           // oxide-skin bond lists (partner ids, rest lengths, ages) and the depth under the surface
 };
 
 // The field's name in declarations and help texts.
@@ -51,6 +52,48 @@ struct BondList {
     for (int k = 0; k < count; ++k)
       if (partner[static_cast<std::size_t>(k)] == id) return k;
     return -1;
+  }
+  // Removes entry k, keeping the others in order.
+  void erase(int k) {
+    for (int m = k; m + 1 < count; ++m) {
+      partner[static_cast<std::size_t>(m)] = partner[static_cast<std::size_t>(m + 1)];
+      rest[static_cast<std::size_t>(m)] = rest[static_cast<std::size_t>(m + 1)];
+    }
+    --count;
+  }
+};
+
+// A particle's oxide-skin bonds (oxide_skin): partners by id, stored on both ends like BondList;
+// `rest` is 0 while a bond is forming and its length at formation after; `age` is how long both
+// ends have been eligible. `depth` is the particle's distance under the free surface (its own
+// value, read by neighbours from the halo).
+struct SkinList {
+  static constexpr int kCapacity = 24;
+  int count = 0;
+  double depth = 0.0;
+  std::array<std::int64_t, kCapacity> partner{};
+  std::array<double, kCapacity> rest{};
+  std::array<double, kCapacity> age{};
+  int find(std::int64_t id) const {
+    for (int k = 0; k < count; ++k)
+      if (partner[static_cast<std::size_t>(k)] == id) return k;
+    return -1;
+  }
+  // Whether any of the bonds has formed.
+  bool formed() const {
+    for (int k = 0; k < count; ++k)
+      if (rest[static_cast<std::size_t>(k)] > 0.0) return true;
+    return false;
+  }
+  // Removes entry k, keeping the others in order.
+  void erase(int k) {
+    for (int m = k; m + 1 < count; ++m) {
+      const auto a = static_cast<std::size_t>(m), b = static_cast<std::size_t>(m + 1);
+      partner[a] = partner[b];
+      rest[a] = rest[b];
+      age[a] = age[b];
+    }
+    --count;
   }
 };
 
@@ -91,6 +134,7 @@ struct Particles {
   std::vector<BondList> bonds;
   std::vector<Phase> bond_phase;
   std::vector<double> curvature;
+  std::vector<SkinList> skin;
 
   std::size_t size() const { return x.size(); }
   bool has(Field f) const;
@@ -106,7 +150,7 @@ struct Particles {
     visit("surface", surface); visit("coordination", coordination); visit("shift", shift);
     visit("chi", chi); visit("rk", rk); visit("rk_fallback", rk_fallback);
     visit("e", e); visit("de", de); visit("T", T); visit("hold_T", hold_T); visit("bonds", bonds);
-    visit("bond_phase", bond_phase); visit("curvature", curvature);
+    visit("bond_phase", bond_phase); visit("curvature", curvature); visit("skin", skin);
   }
 
   // Visits the fields that pack() selects, as (vector&).
@@ -135,6 +179,7 @@ struct Particles {
     visit(Field::rk, rk); visit(Field::rk, rk_fallback);
     visit(Field::thermal, e); visit(Field::thermal, de); visit(Field::thermal, T); visit(Field::thermal, hold_T);
     visit(Field::bonds, bonds); visit(Field::bond_phase, bond_phase); visit(Field::curvature, curvature);
+    visit(Field::skin, skin);
   }
 
   // Appends one owned particle with core fields set; optional fields get zero/default values.
@@ -148,7 +193,7 @@ struct Particles {
   // Applies a permutation to the owned particles: new index k holds old index order[k].
   void reorder(const std::vector<std::size_t>& order);
   // Keeps only the owned particles keep[0..] (ascending indices), in that order, and deletes the
-  // bonds to those removed, on the ends that stay; the halo is dropped.
+  // bonds and skin bonds to those removed, on the ends that stay; the halo is dropped.
   void keep_owned(const std::vector<std::size_t>& keep);
   // Resizes every allocated field to n_local + count and copies halo entry g from src[g];
   // positions get the periodic shift added.

@@ -25,6 +25,7 @@ rheo_test_executable(unit_tests unit 300
   unit/test_comm.cpp
   unit/test_fast_paths.cpp
   unit/test_surface_tension.cpp
+  unit/test_oxide_skin.cpp
 )
 
 # Physics against exact solutions and experiments (VALIDATION.md): `ctest -L validation`.
@@ -33,6 +34,7 @@ rheo_test_executable(validation_tests validation 900
   validation/test_thermal_validation.cpp
   validation/test_surface_heat.cpp
   validation/test_surface_tension.cpp
+  validation/test_oxide_skin.cpp
   validation/test_buoyancy.cpp
   validation/test_gallium.cpp
   validation/test_ice_water.cpp

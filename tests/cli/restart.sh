@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Checkpoint and restart, end to end (issue 4, acceptance 1). For three scenes that exercise
-# walls, periodic images with reordering, heat, phase change and bonds:
+# Checkpoint and restart, end to end (issue 4, acceptance 1). For four scenes that exercise
+# walls, periodic images with reordering, heat, phase change, bonds and oxide skins (forming
+# and formed bonds at the checkpoint):
 #   1. a run killed with kill -9 and continued with --restart ends bit-identical (every frame,
 #      thermo.csv, the .pvd index) to an uninterrupted run with the same thread count;
 #   2. a run that dies while writing a checkpoint (RHEO_TEST_DIE_IN_CHECKPOINT) leaves only a
@@ -28,9 +29,9 @@ wait_log() {  # wait_log DIR PID REGEX: until DIR/log.txt has a line matching RE
   done
 }
 
-for scene in dam_break taylor_green ice_drop; do
+for scene in dam_break taylor_green ice_drop oxidised_drop; do
   echo "== $scene"
-  case $scene in dam_break) steps=1000 ;; taylor_green) steps=600 ;; *) steps=200 ;; esac
+  case $scene in dam_break) steps=1000 ;; taylor_green) steps=600 ;; oxidised_drop) steps=600 ;; *) steps=200 ;; esac
   opts=(--set time.steps=$steps --set output.every_steps=$((steps / 10)) --set output.checkpoint.every_time=-1
         --set output.checkpoint.every_wall=0 --threads 2 -q)
   "$rheo" run "$configs/$scene.yaml" -o "$scene.ref" "${opts[@]}" || fail "$scene reference run"

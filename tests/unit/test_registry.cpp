@@ -80,7 +80,7 @@ TEST(Registry, DeclarationsAreCompleteAndDefaultsAllowed) {
     }
     for (const RuleDoc& r : s.rules) EXPECT_FALSE(r.condition.empty() || r.at.empty() || r.message.empty()) << s.name;
   }
-  EXPECT_EQ(effect_names().size(), 18u);
+  EXPECT_EQ(effect_names().size(), 19u);
 }
 
 // A declared bound is checked where the scene gives the option: one message naming the key,
