@@ -138,7 +138,7 @@ void OxideSkin::dt_bounds(const State& st, std::vector<DtBound>& b) const {
   double m = std::numeric_limits<double>::infinity();
   const Particles& p = st.p;
   for (std::size_t i = 0; i < p.n_local; ++i)
-    if (holder(p, i) && p.skin[i].count > 0) m = std::min(m, p.m[i]);
+    if (holder(p, i) && p.skin[i].formed()) m = std::min(m, p.m[i]);
   m = st.comm->min(m);
   b.push_back({"skin", std::isfinite(m) && s_.law.k > 0.0 ? s_.c_spring * std::sqrt(m / s_.law.k)
                                                           : std::numeric_limits<double>::infinity()});
@@ -217,8 +217,8 @@ EffectSpec oxide_skin_spec() {
                {"skin_energy", "mass length^2/time^2", "elastic energy of the skin bonds", true}};
   s.rules = {{"`oxide_skin` without `surface`", "`effects.oxide_skin`",
               "needs effect 'surface' to find the free surface"},
-             {"`oxide_skin`, and no free fluid body of its materials", "`effects.oxide_skin`",
-              "no free fluid body of its materials: there is no surface to oxidise"},
+             {"`oxide_skin`, and no free body of its materials that is fluid or can melt", "`effects.oxide_skin`",
+              "no free body of its materials that is fluid or can melt: there is no surface to oxidise"},
              {"`oxide_skin` with `cutoff` above `kernel.support_radius`", "`effects.oxide_skin.cutoff`",
               "expected <= kernel.support_radius (bonds start between neighbours)"},
              {"`oxide_skin` with `depth` at or above `kernel.support_radius`", "`effects.oxide_skin.depth`",
@@ -227,9 +227,10 @@ EffectSpec oxide_skin_spec() {
     if (!sc.has("surface")) r.add("effects.oxide_skin", "needs effect 'surface' to find the free surface");
     const std::vector<int>& chosen = o.at("materials").materials;
     const bool any = std::any_of(sc.bodies.begin(), sc.bodies.end(), [&](const BodyFacts& b) {
-      return b.motion == Motion::free && b.phase == Phase::fluid && picks(chosen, b.material);
+      return (b.motion == Motion::free || b.motion == Motion::anchored) && picks(chosen, b.material) &&
+             (b.phase == Phase::fluid || (sc.has("phase_change") && sc.melt_temperature_given[static_cast<std::size_t>(b.material)]));
     });
-    if (!any) r.add("effects.oxide_skin", "no free fluid body of its materials: there is no surface to oxidise");
+    if (!any) r.add("effects.oxide_skin", "no free body of its materials that is fluid or can melt: there is no surface to oxidise");
     if (sc.support_radius > 0.0 && o.number("cutoff") > sc.support_radius)
       r.add("effects.oxide_skin.cutoff", "expected <= kernel.support_radius (bonds start between neighbours)");
     if (sc.support_radius > 0.0 && o.number("depth") >= sc.support_radius)

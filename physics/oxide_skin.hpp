@@ -48,6 +48,7 @@ class OxideSkin final : public Effect {
   // Spring forces of the formed bonds; a bond past its critical strain is removed, each end
   // from its own list.
   void force(State& st) override;
+  // c_spring sqrt(m / k) over the holders with a formed bond.
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
   void diagnostics(const State& st, std::vector<double>& d) const override;
   void save_state(Diagnostics& d) const override;

@@ -333,8 +333,8 @@ EffectSpec surface_tension_spec() {
               "needs effect 'surface' to find the free surface (its particles and normals)"},
              {"`surface_tension` without `pressure`", "`effects.surface_tension`",
               "needs effect 'pressure': the fluid's pressure is what balances the tension"},
-             {"`surface_tension`, and no free fluid body of its materials", "`effects.surface_tension`",
-              "no free fluid body of its materials: there is no free surface to act on"},
+             {"`surface_tension`, and no free body of its materials that is fluid or can melt", "`effects.surface_tension`",
+              "no free body of its materials that is fluid or can melt: there is no free surface to act on"},
              {"`surface_tension` with an `rk` kernel", "`effects.surface_tension`",
               "needs a plain kernel (kernel.type quintic or wendland_c4): its force is balanced by the plain-kernel "
               "pressure gradient across the surface band, and with reproducing kernels the drop does not hold still"},
@@ -347,9 +347,10 @@ EffectSpec surface_tension_spec() {
       r.add("effects.surface_tension", "needs effect 'pressure': the fluid's pressure is what balances the tension");
     const std::vector<int>& chosen = o.at("materials").materials;
     const bool any = std::any_of(sc.bodies.begin(), sc.bodies.end(), [&](const BodyFacts& b) {
-      return b.motion == Motion::free && b.phase == Phase::fluid && picks(chosen, b.material);
+      return (b.motion == Motion::free || b.motion == Motion::anchored) && picks(chosen, b.material) &&
+             (b.phase == Phase::fluid || (sc.has("phase_change") && sc.melt_temperature_given[static_cast<std::size_t>(b.material)]));
     });
-    if (!any) r.add("effects.surface_tension", "no free fluid body of its materials: there is no free surface to act on");
+    if (!any) r.add("effects.surface_tension", "no free body of its materials that is fluid or can melt: there is no free surface to act on");
     // Measured on configs/laplace_drop.yaml: KE 0.039 at t = 580 with rk1 (6e-8 with the quintic
     // kernel), and with rk0 a particle leaves the domain at t = 515.
     if (sc.rk_order >= 0)

@@ -3,7 +3,7 @@
 
 For each problem in PROBLEMS (the Taylor-Green vortex, Poiseuille flow, the one-phase Stefan
 problem, a slab heated through its faces, the water dam break, gallium melting, the oscillating
-drop) it runs a ladder of resolutions x kernels (quintic, wendland_c4, rk0, rk1, rk2, or the
+drop, the oxidised drop) it runs a ladder of resolutions x kernels (quintic, wendland_c4, rk0, rk1, rk2, or the
 problem's own list) at the
 scene's options, and at the middle resolution the options (density by summation instead of
 continuity, shifting on/off, adaptive/fixed dt). Each run's error against the exact solution or
@@ -411,8 +411,56 @@ class OscillatingDrop:
         return 100.0 * abs(period / (2 * math.pi / math.sqrt(6.0 / R ** 3)) - 1.0)
 
 
+class OxidisedDrop:
+    """configs/oxidised_drop.yaml (a drop of radius 12 in an oxide skin on a plate, to t = 1000) at n
+    particles per radius: the final height of its top over the start, against a run at 24 per
+    radius (no exact solution: self-convergence). Cutoff and depth scale with the spacing; the
+    stiffness k stays (in 2D the skin's tension at a strain is k times the strain whatever the
+    spacing: bonds per length go as 1 / s, their rest lengths as s)."""
+    name, label = "oxidised_drop", "oxidised drop on a plate, t = 1000"
+    resolutions = [8, 12, 16]  # particles per radius
+    kernels = ["quintic", "wendland_c4"]
+    metric = "final height / start height vs the run at 24 per radius (% of it)"
+    options = ["shifting", "fixed_dt"]
+    target = 2.0  # %
+    R0, reference = 12.0, None
+
+    def scene(self, n, kernel, opts):
+        sc = load("oxidised_drop.yaml")
+        s = self.R0 / n
+        drop, plate = sc["bodies"]
+        drop["lattice"] = {"type": "hex", "number_density": 1.0 / (s * s)}
+        drop["mass"] = s * s
+        drop["shape"]["center"] = [0.0, self.R0 + 0.6 * s]
+        plate["lattice"] = {"type": "square", "spacing": s, "origin": [-60.0, -3.0], "offset": 0.5}
+        plate["mass"] = s * s
+        skin = sc["effects"]["oxide_skin"]
+        skin["cutoff"] *= s
+        skin["depth"] *= s
+        set_kernel(sc, kernel, s)
+        sc["time"]["dt"] = 0.1 * s
+        sc["output"] = {"every_time": 1000.0, "thermo_every": 1000}
+        apply_options(sc, opts, 0.5 * 0.1 * math.sqrt(s * s / skin["stiffness"]))  # half the spring bound
+        return sc
+
+    def height_ratio(self, out):
+        t, x, d = frames(out)[-1]
+        top0 = frames(out)[0][1][frames(out)[0][2]["material"] == 0, 1].max()
+        return x[d["material"] == 0, 1].max() / top0
+
+    def error(self, out, n):
+        if self.reference is None:
+            ref = os.path.join(os.path.dirname(out), "reference_24")
+            code, _, _, _ = run_case(self.args.rheo, self.scene(24, "quintic", ()), ref, self.args.threads)
+            if code != 0:
+                raise RuntimeError("the reference run at 24 per radius failed (exit %d)" % code)
+            self.reference = self.height_ratio(ref)
+            print("  oxidised drop: reference height ratio at 24 per radius %.4f" % self.reference)
+        return 100.0 * abs(self.height_ratio(out) / self.reference - 1.0)
+
+
 SPACING_LADDERS = ("stefan", "surface_flux")  # ladders given as spacings, reported as 1 / spacing
-PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium(), OscillatingDrop()]
+PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium(), OscillatingDrop(), OxidisedDrop()]
 
 
 def study(args):
@@ -421,6 +469,7 @@ def study(args):
     for prob in PROBLEMS:
         if args.only and prob.name not in args.only:
             continue
+        prob.args = args  # a problem with a reference run of its own runs it with these
         res = prob.resolutions[:2] if args.quick else prob.resolutions
         kernels = getattr(prob, "kernels", KERNELS)
         cases = [(n, k, ()) for n in res for k in kernels]
@@ -471,7 +520,7 @@ def effect_costs(args):
                        ("stability/radiating_splash.yaml", ["time.steps=1500"]),
                        ("cavity_convection.yaml", ["time.end_time=0.03"]),
                        ("stability/melting_wall.yaml", ["time.steps=3000"]), ("melt_3d.yaml", ["time.end_time=0.1"]),
-                       ("drop_oscillation.yaml", ["time.end_time=200"])):
+                       ("drop_oscillation.yaml", ["time.end_time=200"]), ("oxidised_drop.yaml", ["time.end_time=200"])):
         d = os.path.join(args.out, "costs", name.split(".")[0])
         cmd = [args.rheo, "run", os.path.join(ROOT, "configs", name), "-o", d, "--force", "-q", "--no-progress",
                "--threads", str(args.threads)]
@@ -647,7 +696,8 @@ def report(args, csv_path, costs, builds=None):
                   "melting into a buoyant melt whose viscosity is Arrhenius with a mushy zone, conduction with the "
                   "held walls mirrored) and of `configs/melt_3d.yaml` (to t = 0.1, about 280 steps: the same physics as "
                   "`ice_in_water.yaml` in 3D, 110 592 particles) and of `configs/drop_oscillation.yaml` (to t = 200: "
-                  "fluid, surface detection, surface tension), in microseconds per particle-step. A stage that "
+                  "fluid, surface detection, surface tension) and of `configs/oxidised_drop.yaml` (to t = 200: fluid, walls, "
+                  "surface detection, gravity, an oxide skin), in microseconds per particle-step. A stage that "
                   "is not in a scene does not appear in its table: it is not run, and its fields are not allocated "
                   "(`Engine.SceneWithoutEffectsDriftsAndAllocatesNothingElse`, and the no-thermal-fields test).\n")
         names = []
@@ -691,7 +741,7 @@ def main():
     ap.add_argument("--docs-dir", default=os.path.join(ROOT, "docs"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="two resolutions per ladder (a smoke test)")
-    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break gallium drop_oscillation)")
+    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break gallium drop_oscillation oxidised_drop)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from OUT/study.csv")
     ap.add_argument("--keep", action="store_true", help="keep the runs' frames")
     args = ap.parse_args()

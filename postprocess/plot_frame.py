@@ -35,6 +35,8 @@ def main():
     ap.add_argument("--vmax", type=float)
     ap.add_argument("--arrows", type=int, default=24, help="arrows across each panel (0: none)")
     ap.add_argument("--slice-z", type=float, help="3D runs: show the particles within half a spacing of z = Z")
+    ap.add_argument("--window", type=float, nargs=4, metavar=("X0", "X1", "Y0", "Y1"),
+                    help="show only the particles in this rectangle")
     ap.add_argument("-o", "--output", required=True)
     a = ap.parse_args()
     titles = a.titles.split("|") if a.titles else [os.path.basename(d.rstrip("/")) for d in a.outdirs]
@@ -65,6 +67,13 @@ def main():
             if not keep.any():
                 fail("no particle within half a spacing of z = %g in %s" % (a.slice_z, path))
             f = {k: v[keep] for k, v in f.items()}
+        if a.window is not None:
+            x0, x1, y0, y1 = a.window
+            pts = f["points"]
+            keep = (pts[:, 0] >= x0) & (pts[:, 0] <= x1) & (pts[:, 1] >= y0) & (pts[:, 1] <= y1)
+            if not keep.any():
+                fail("no particle in the window %s in %s" % (a.window, path))
+            f = {k: v[keep] for k, v in f.items()}
         x, phase = f["points"], f["phase"]
         wall = np.zeros(len(x), bool)
         if "material" in f:  # a material none of whose particles is fluid at the first frame: walls
@@ -88,6 +97,9 @@ def main():
             ax.quiver(x[pick, 0], x[pick, 1], f["velocity"][pick, 0], f["velocity"][pick, 1], color="k",
                       width=0.003)
         ax.set_aspect("equal")
+        if a.window is not None:
+            ax.set_xlim(a.window[0], a.window[1])
+            ax.set_ylim(a.window[2], a.window[3])
         ax.set_title("%s, t = %.3g" % (title, t), fontsize=10)
         ax.set_xticks([])
         ax.set_yticks([])

@@ -34,6 +34,8 @@ for scene in dam_break taylor_green ice_drop oxidised_drop; do
   case $scene in dam_break) steps=1000 ;; taylor_green) steps=600 ;; oxidised_drop) steps=600 ;; *) steps=200 ;; esac
   opts=(--set time.steps=$steps --set output.every_steps=$((steps / 10)) --set output.checkpoint.every_time=-1
         --set output.checkpoint.every_wall=0 --threads 2 -q)
+  # A scene given by end time and frame time: those replaced by the steps above.
+  [ $scene = oxidised_drop ] && opts+=(--unset time.end_time --unset output.every_time)
   "$rheo" run "$configs/$scene.yaml" -o "$scene.ref" "${opts[@]}" || fail "$scene reference run"
 
   # 1. a checkpoint at frame 3 (SIGUSR1 while stopped there), kill -9 before frame 6, restart:

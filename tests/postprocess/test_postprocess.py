@@ -14,6 +14,7 @@ Exit 0 pass, 1 fail, 77 skipped (numpy, matplotlib, vtk or yaml missing from thi
 import csv
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -181,8 +182,28 @@ def main():
     p = run(pp("plot_sweep.py") + [sweep, "--y", "no_such_metric"], expect=2)
     check("no_such_metric" in p.stdout, "unknown metric named in the error")
 
+    # drop_oscillation.py on a drop of radius 10 (period 81) over two periods, and plot_frame.py
+    # with a window on it
+    drop = os.path.join(work, "drop")
+    run([rheo, "run", os.path.join(SRC, "configs", "drop_oscillation.yaml"), "-o", drop, "-q", "--threads", "2",
+         "--set", "bodies.0.shape={type: disc, center: [0, 0], radius: 10}", "--set", "time.end_time=200",
+         "--set", "output.every_time=4",
+         "--set", 'bodies.0.velocity={expression: ["3.873e-3 * x", "-3.873e-3 * y"]}'])
+    out = os.path.join(work, "plots", "drop.png")
+    p = run(pp("drop_oscillation.py") + [drop, "-o", out])
+    png_ok([out])
+    m = re.search(r"period ([0-9.]+) against ([0-9.]+) \(([-+0-9.]+) %\)", p.stdout)
+    check(m is not None and abs(float(m.group(3))) < 10.0,
+          "drop_oscillation.py: period within 10 %% of the theory at radius 10: %s" % p.stdout.strip())
+    out = os.path.join(work, "plots", "drop_frame.png")
+    run(pp("plot_frame.py") + [drop, "--field", "pressure", "--window", "-12", "12", "-12", "12", "-o", out])
+    png_ok([out])
+    p = run(pp("plot_frame.py") + [drop, "--field", "pressure", "--window", "50", "60", "50", "60", "-o", out],
+            expect=2)
+    check("no particle in the window" in p.stdout, "an empty window is refused")
+
     p = run([sys.executable, os.path.join(SRC, "postprocess", "check_png.py")] + PNGS)
-    check(p.returncode == 0 and len(PNGS) == 8, "%d PNGs, none blank" % len(PNGS))
+    check(p.returncode == 0 and len(PNGS) == 10, "%d PNGs, none blank" % len(PNGS))
 
     print("%d failure(s)" % len(failures))
     for f in failures:

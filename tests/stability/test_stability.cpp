@@ -39,7 +39,8 @@ Scene stability_scene(const std::string& name, std::vector<std::string> long_set
 }
 
 // Mechanical energy: kinetic + gravitational potential (measured from domain.lo, free
-// particles) + the elastic energy of the weakly compressible fluid + spring + contact energy.
+// particles) + the elastic energy of the weakly compressible fluid + spring + contact + skin
+// energy.
 // For the linear law P = c^2 (rho - rho0) + Pb, with drho/dt = -rho div v, the stored energy
 // per unit mass is int_rho0^rho P / rho'^2 drho' = c^2 [ln(rho/rho0) + rho0/rho - 1]
 // + Pb (1/rho0 - 1/rho): the part of the work of the pressure that comes back.
@@ -61,6 +62,7 @@ double mechanical_energy(const Simulation& s, const std::vector<Material>& mater
   double e = test::column(d, "kinetic_energy") + pe;
   if (test::has_column(d, "spring_energy")) e += test::column(d, "spring_energy");
   if (test::has_column(d, "contact_energy")) e += test::column(d, "contact_energy");
+  if (test::has_column(d, "skin_energy")) e += test::column(d, "skin_energy");
   return e;
 }
 
@@ -833,6 +835,48 @@ TEST(Stability, StrongSurfaceTensionLowViscosity) {
   EXPECT_LT(ke_max, 0.02 * surface);
   EXPECT_LT(u_cm, 5e-3);
   EXPECT_LT(std::abs(laplace), 0.05);
+}
+
+// ---- a drop in a stiff oxide skin thrown at a plate ------------------------------------------
+TEST(Stability, StiffOxideSkinTearsOnImpact) {
+  const Scene sc = stability_scene("skin_impact");
+  Guard guard(sc, vec2(0, -1.0e-3), 0.9, 1.1, 0.01);
+  double worst_strain = 0.0, lowest = 1e9, bonds0 = -1.0;
+  std::int64_t unmatched = 0, matched = 0;
+  auto sim = test::run(sc, [&](Simulation& s) {
+    guard(s);
+    const Particles& p = s.state().p;
+    if (bonds0 < 0) bonds0 = test::column(s.diagnostics(), "skin_bonds");
+    const auto at = index_by_id(p);
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      if (p.phase[i] == Phase::fluid) lowest = std::min(lowest, p.x[i][1]);
+      const SkinList& l = p.skin[i];
+      for (int k = 0; k < l.count; ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        const std::size_t j = at.at(l.partner[kk]);
+        if (l.rest[kk] > 0.0)
+          worst_strain = std::max(worst_strain, std::abs((p.x[i] - p.x[j]).norm() / l.rest[kk] - 1.0));
+        if (p.motion[j] != Motion::free) continue;
+        const int back = p.skin[j].find(p.id[i]);
+        const bool same = back >= 0 && p.skin[j].rest[static_cast<std::size_t>(back)] == l.rest[kk] &&
+                          p.skin[j].age[static_cast<std::size_t>(back)] == l.age[kk];
+        (same ? matched : unmatched) += 1;
+      }
+    }
+  });
+  guard.finish("stiff oxide skin");
+  const Diagnostics d = sim->diagnostics();
+  const double broken = test::column(d, "skin_broken"), bonds = test::column(d, "skin_bonds");
+  std::printf("stiff oxide skin: skin bonds %g at the start, %g at the end, %g broken; largest strain of a formed "
+              "bond after a step %.4f (critical 0.05); bond ends matched %lld, unmatched %lld; lowest fluid y %.3f\n",
+              bonds0, bonds, broken, worst_strain, static_cast<long long>(matched),
+              static_cast<long long>(unmatched), lowest);
+  EXPECT_GT(broken, 0.0);
+  EXPECT_GT(bonds, 0.5 * bonds0);
+  EXPECT_LE(worst_strain, 0.05);
+  EXPECT_EQ(unmatched, 0);
+  EXPECT_GT(matched, 0);
+  EXPECT_GT(lowest, 0.0);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ TEST(OxideSkin, BondsFormAfterTheFormationTimeNearTheSurfaceAndBothEndsAgree) {
   const double t_form = 2.0;
   const Scene sc = drop({"effects.oxide_skin.formation_time=2.0", "time.end_time=6"});
   std::int64_t checked = 0;
-  double first_formed = -1.0;
+  double first_formed = -1.0, dt_then = 0.0;
   test::run(sc, [&](Simulation& s) {
     const Particles& p = s.state().p;
     std::map<std::int64_t, std::size_t> at;
@@ -56,12 +56,13 @@ TEST(OxideSkin, BondsFormAfterTheFormationTimeNearTheSurfaceAndBothEndsAgree) {
       ++checked;
     }
     const double formed = test::column(s.diagnostics(), "skin_bonds");
-    if (formed > 0 && first_formed < 0) first_formed = s.state().time;
+    if (formed > 0 && first_formed < 0) first_formed = s.state().time, dt_then = s.state().dt;
   });
   EXPECT_GT(checked, 1000);
-  // The first bonds form at the first step whose end is at or past t_form (dt = 0.0316).
-  EXPECT_GE(first_formed, t_form);
-  EXPECT_LT(first_formed, t_form + 0.05);
+  // The first bonds form at the end of the first step at which their age (the sum of the steps'
+  // dt since they started, at t = 0) reaches t_form: within one step of it.
+  EXPECT_GE(first_formed, t_form - 1e-9);
+  EXPECT_LT(first_formed, t_form + dt_then + 1e-9);
   std::printf("skin: %lld bond ends matched on the other end; first formed at t = %.4f\n",
               static_cast<long long>(checked), first_formed);
 }
@@ -134,7 +135,7 @@ TEST(OxideSkin, Rules) {
   refused({"effects.oxide_skin.damping=-1"}, "effects.oxide_skin.damping: expected >= 0");
   refused({"!effects.oxide_skin.stiffness"}, "effects.oxide_skin.stiffness");
   refused({"!effects.surface"}, "effects.oxide_skin: needs effect 'surface'");
-  refused({"effects.oxide_skin.materials=[plate]"}, "effects.oxide_skin: no free fluid body of its materials");
+  refused({"effects.oxide_skin.materials=[plate]"}, "effects.oxide_skin: no free body of its materials that is fluid or can melt");
   refused({"!effects.oxide_skin"}, "output.bonds_as_lines: needs effect 'bonds' or 'oxide_skin'");
 }
 

@@ -201,7 +201,7 @@ TEST(SurfaceTension, Rules) {
   refused({"kernel.type=rk0"}, "effects.surface_tension: needs a plain kernel");
   refused({"effects.surface_tension.dsigma_dT=-0.01"}, "effects.surface_tension.dsigma_dT: needs temperatures");
   refused({"materials.oil={density: 1.0, sound_speed: 2.0}", "effects.surface_tension.materials=[oil]"},
-          "effects.surface_tension: no free fluid body of its materials");
+          "effects.surface_tension: no free body of its materials that is fluid or can melt");
 }
 
 }  // namespace
