@@ -413,14 +413,15 @@ class OscillatingDrop:
 
 class OxidisedDrop:
     """configs/oxidised_drop.yaml (a drop of radius 12 in an oxide skin on a plate, to t = 1000) at n
-    particles per radius: the final height of its top over the start, against a run at 24 per
-    radius (no exact solution: self-convergence). Cutoff and depth scale with the spacing; the
-    stiffness k stays (in 2D the skin's tension at a strain is k times the strain whatever the
-    spacing: bonds per length go as 1 / s, their rest lengths as s)."""
+    particles per radius: the final height of its top over the start, against a run at 20 per
+    radius (no exact solution: self-convergence). The skin is kept physically the same: its
+    depth (thickness) stays 1.5 and k stays (a triangulated spring network in 2D has a modulus
+    proportional to k whatever its spacing, so the skin's tension at a strain goes as k times its
+    thickness); the bond cutoff scales with the spacing."""
     name, label = "oxidised_drop", "oxidised drop on a plate, t = 1000"
-    resolutions = [8, 12, 16]  # particles per radius
+    resolutions = [10, 12, 16]  # particles per radius; depth 1.5 must stay under the support 3 s
     kernels = ["quintic", "wendland_c4"]
-    metric = "final height / start height vs the run at 24 per radius (% of it)"
+    metric = "final height / start height vs the run at 20 per radius (% of it)"
     options = ["shifting", "fixed_dt"]
     target = 2.0  # %
     R0, reference = 12.0, None
@@ -436,7 +437,6 @@ class OxidisedDrop:
         plate["mass"] = s * s
         skin = sc["effects"]["oxide_skin"]
         skin["cutoff"] *= s
-        skin["depth"] *= s
         set_kernel(sc, kernel, s)
         sc["time"]["dt"] = 0.1 * s
         sc["output"] = {"every_time": 1000.0, "thermo_every": 1000}
@@ -450,12 +450,12 @@ class OxidisedDrop:
 
     def error(self, out, n):
         if self.reference is None:
-            ref = os.path.join(os.path.dirname(out), "reference_24")
-            code, _, _, _ = run_case(self.args.rheo, self.scene(24, "quintic", ()), ref, self.args.threads)
+            ref = os.path.join(os.path.dirname(out), "reference_20")
+            code, _, _, _ = run_case(self.args.rheo, self.scene(20, "quintic", ()), ref, self.args.threads)
             if code != 0:
-                raise RuntimeError("the reference run at 24 per radius failed (exit %d)" % code)
+                raise RuntimeError("the reference run at 20 per radius failed (exit %d)" % code)
             self.reference = self.height_ratio(ref)
-            print("  oxidised drop: reference height ratio at 24 per radius %.4f" % self.reference)
+            print("  oxidised drop: reference height ratio at 20 per radius %.4f" % self.reference)
         return 100.0 * abs(self.height_ratio(out) / self.reference - 1.0)
 
 

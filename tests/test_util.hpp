@@ -64,6 +64,19 @@ inline std::string config(const std::string& name) {
   return std::string(RHEO_SOURCE_DIR) + "/configs/" + name;
 }
 
+// Expects configs/`name` with `sets` to be refused with exactly one message that contains `want`
+// and names the file (file:line:column).
+inline void expect_refused(const std::string& name, const std::vector<std::string>& sets, const std::string& want) {
+  try {
+    load_scene(config(name), sets);
+    ADD_FAILURE() << "accepted: " << want;
+  } catch (const SceneError& e) {
+    ASSERT_EQ(e.messages.size(), 1u) << e.what();
+    EXPECT_NE(e.messages[0].find(want), std::string::npos) << e.messages[0];
+    EXPECT_NE(e.messages[0].find(name + ":"), std::string::npos) << e.messages[0];
+  }
+}
+
 // Runs the scene to its end (or `max_steps`), calling `each(sim)` after every step. Like
 // `rheo run`, with fewer threads while the cores are shared (ThreadGovernor; results do not
 // depend on the thread count), so a loaded machine slows a test down but does not stall it;

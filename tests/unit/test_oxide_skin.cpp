@@ -116,14 +116,7 @@ TEST(OxideSkin, AllocatesItsFieldOnlyWhenListed) {
 
 TEST(OxideSkin, Rules) {
   auto refused = [](const std::vector<std::string>& sets, const std::string& want) {
-    try {
-      load_scene(test::config("oxidised_drop.yaml"), sets);
-      ADD_FAILURE() << "accepted: " << want;
-    } catch (const SceneError& e) {
-      ASSERT_EQ(e.messages.size(), 1u) << e.what();
-      EXPECT_NE(e.messages[0].find(want), std::string::npos) << e.messages[0];
-      EXPECT_NE(e.messages[0].find("oxidised_drop.yaml:"), std::string::npos) << e.messages[0];
-    }
+    test::expect_refused("oxidised_drop.yaml", sets, want);
   };
   refused({"effects.oxide_skin.cutoff=3.5"}, "effects.oxide_skin.cutoff: expected <= kernel.support_radius");
   refused({"effects.oxide_skin.cutoff=0"}, "effects.oxide_skin.cutoff: expected > 0");

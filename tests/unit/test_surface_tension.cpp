@@ -181,14 +181,7 @@ TEST(SurfaceTension, AllocatesItsFieldOnlyWhenListed) {
 
 TEST(SurfaceTension, Rules) {
   auto refused = [](const std::vector<std::string>& sets, const std::string& want) {
-    try {
-      load_scene(test::config("laplace_drop.yaml"), sets);
-      ADD_FAILURE() << "accepted: " << want;
-    } catch (const SceneError& e) {
-      ASSERT_EQ(e.messages.size(), 1u) << e.what();
-      EXPECT_NE(e.messages[0].find(want), std::string::npos) << e.messages[0];
-      EXPECT_NE(e.messages[0].find("laplace_drop.yaml:"), std::string::npos) << e.messages[0];
-    }
+    test::expect_refused("laplace_drop.yaml", sets, want);
   };
   refused({"effects.surface_tension.sigma=-1"}, "effects.surface_tension.sigma: expected > 0, got -1");
   refused({"effects.surface_tension.sigma=0"}, "effects.surface_tension.sigma: expected > 0");

@@ -21,8 +21,8 @@ struct DropFigures {
   double particles;
 };
 
-// The drop's volume radius and the mean pressure of the particles within R/2 of its centre.
-void interior(const Particles& p, int dim, double* R, double* P) {
+// The drop's centre of mass, and the radius of its volume sum m / rho.
+Vec centre_and_radius(const Particles& p, int dim, double* R) {
   Vec c = Vec::Zero();
   double m = 0.0, volume = 0.0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
@@ -30,8 +30,13 @@ void interior(const Particles& p, int dim, double* R, double* P) {
     m += p.m[i];
     volume += p.m[i] / p.rho[i];
   }
-  c /= m;
   *R = dim == 2 ? std::sqrt(volume / M_PI) : std::cbrt(3.0 * volume / (4.0 * M_PI));
+  return c / m;
+}
+
+// The drop's volume radius and the mean pressure of the particles within R/2 of its centre.
+void interior(const Particles& p, int dim, double* R, double* P) {
+  const Vec c = centre_and_radius(p, dim, R);
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < p.n_local; ++i) {
@@ -119,15 +124,9 @@ Oscillation oscillating_drop(int dim, double R0) {
   std::vector<double> zeros;
   test::run(sc, [&](Simulation& s) {
     const Particles& p = s.state().p;
-    Vec c = Vec::Zero();
-    double m = 0.0, volume = 0.0;
-    for (std::size_t i = 0; i < p.n_local; ++i) {
-      c += p.m[i] * p.x[i];
-      m += p.m[i];
-      volume += p.m[i] / p.rho[i];
-    }
-    c /= m;
-    if (R == 0.0) R = dim == 2 ? std::sqrt(volume / M_PI) : std::cbrt(3.0 * volume / (4.0 * M_PI));
+    double R_now = 0.0;
+    const Vec c = centre_and_radius(p, dim, &R_now);
+    if (R == 0.0) R = R_now;
     double q = 0.0, r2 = 0.0;
     for (std::size_t i = 0; i < p.n_local; ++i) {
       const Vec d = p.x[i] - c;
