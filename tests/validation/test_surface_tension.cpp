@@ -47,14 +47,10 @@ void interior(const Particles& p, int dim, double* R, double* P) {
   *P = sum / n;
 }
 
-// laplace_drop.yaml (sigma = 1, mu = 2) with radius R, run to `end`; figures over t >= settle.
-DropFigures static_drop(double radius, double settle, double end, const std::vector<std::string>& more = {}) {
-  std::vector<std::string> sets = {"bodies.0.shape={type: disc, center: [0, 0], radius: " + std::to_string(radius) + "}",
-                                   "domain.lo=[-" + std::to_string(2 * radius) + ", -" + std::to_string(2 * radius) + "]",
-                                   "domain.hi=[" + std::to_string(2 * radius) + ", " + std::to_string(2 * radius) + "]",
-                                   "time.end_time=" + std::to_string(end)};
-  sets.insert(sets.end(), more.begin(), more.end());
-  const Scene sc = load_scene(test::config("laplace_drop.yaml"), sets);
+// A static drop of laplace_drop.yaml (sigma = 1, mu = 2) in `dim` dimensions, run to its end:
+// over t >= settle, the mean interior pressure against (dim - 1) sigma / R and the largest
+// speed as a capillary number mu u_max / sigma.
+DropFigures settle_drop(const Scene& sc, int dim, double settle) {
   const double sigma = 1.0, mu = 2.0;
   double error_sum = 0.0, u_max = 0.0;
   int samples = 0;
@@ -62,14 +58,24 @@ DropFigures static_drop(double radius, double settle, double end, const std::vec
     if (s.state().time < settle || s.state().step % 10) return;
     const Particles& p = s.state().p;
     double R = 0.0, P = 0.0;
-    interior(p, p.dim, &R, &P);
-    error_sum += P / (sigma / R) - 1.0;
+    interior(p, dim, &R, &P);
+    error_sum += P / ((dim - 1) * sigma / R) - 1.0;
     ++samples;
     for (std::size_t i = 0; i < p.n_local; ++i) u_max = std::max(u_max, p.v[i].norm());
   });
   double R = 0.0, P = 0.0;
-  interior(sim->state().p, 2, &R, &P);
+  interior(sim->state().p, dim, &R, &P);
   return {error_sum / samples, mu * u_max / sigma, R, static_cast<double>(sim->state().p.n_local)};
+}
+
+// laplace_drop.yaml with radius R, run to `end`; figures over t >= settle.
+DropFigures static_drop(double radius, double settle, double end, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> sets = {"bodies.0.shape={type: disc, center: [0, 0], radius: " + std::to_string(radius) + "}",
+                                   "domain.lo=[-" + std::to_string(2 * radius) + ", -" + std::to_string(2 * radius) + "]",
+                                   "domain.hi=[" + std::to_string(2 * radius) + ", " + std::to_string(2 * radius) + "]",
+                                   "time.end_time=" + std::to_string(end)};
+  sets.insert(sets.end(), more.begin(), more.end());
+  return settle_drop(load_scene(test::config("laplace_drop.yaml"), sets), 2, settle);
 }
 
 void expect_laplace(double radius, double settle, double end, bool check_capillary) {
@@ -221,22 +227,11 @@ TEST(SurfaceTensionValidation, StaticSphereHasTheLaplacePressure) {
                                "domain.hi=[" + L + ", " + L + ", " + L + "]", "domain.boundary=[open, open, open]",
                                "bodies.0.shape={type: sphere, center: [0, 0, 0], radius: " + std::to_string(R0) + "}",
                                "bodies.0.lattice={type: cubic, spacing: 1.0}", "time.end_time=" + std::to_string(end)});
-  double error_sum = 0.0, u_max = 0.0;
-  int samples = 0;
-  auto sim = test::run(sc, [&](Simulation& s) {
-    if (s.state().time < settle || s.state().step % 10) return;
-    const Particles& p = s.state().p;
-    double R = 0.0, P = 0.0;
-    interior(p, 3, &R, &P);
-    error_sum += P / (2.0 / R) - 1.0;
-    ++samples;
-    for (std::size_t i = 0; i < p.n_local; ++i) u_max = std::max(u_max, p.v[i].norm());
-  });
-  const double error = error_sum / samples, capillary = 2.0 * u_max;  // mu = 2, sigma = 1
-  std::printf("static sphere, radius %g (%zu particles): interior pressure %+.2f %% of 2 sigma / R over t in [%g, %g]; "
-              "Ca = %.2e\n", R0, sim->state().p.n_local, 100.0 * error, settle, end, capillary);
-  EXPECT_LT(std::abs(error), 0.02);
-  EXPECT_LT(capillary, 1e-3);
+  const DropFigures f = settle_drop(sc, 3, settle);
+  std::printf("static sphere, radius %g (%g particles): interior pressure %+.2f %% of 2 sigma / R over t in [%g, %g]; "
+              "Ca = %.2e\n", R0, f.particles, 100.0 * f.laplace_error, settle, end, f.capillary);
+  EXPECT_LT(std::abs(f.laplace_error), 0.02);
+  EXPECT_LT(f.capillary, 1e-3);
 }
 
 #if RHEO_VALIDATION_LONG
