@@ -225,11 +225,7 @@ EffectSpec oxide_skin_spec() {
               "expected < kernel.support_radius (the depth is measured among neighbours)"}};
   s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
     if (!sc.has("surface")) r.add("effects.oxide_skin", "needs effect 'surface' to find the free surface");
-    const std::vector<int>& chosen = o.at("materials").materials;
-    const bool any = std::any_of(sc.bodies.begin(), sc.bodies.end(), [&](const BodyFacts& b) {
-      return (b.motion == Motion::free || b.motion == Motion::anchored) && picks(chosen, b.material) &&
-             (b.phase == Phase::fluid || (sc.has("phase_change") && sc.melt_temperature_given[static_cast<std::size_t>(b.material)]));
-    });
+    const bool any = sc.any_can_be_fluid(o.at("materials").materials);
     if (!any) r.add("effects.oxide_skin", "no free body of its materials that is fluid or can melt: there is no surface to oxidise");
     if (sc.support_radius > 0.0 && o.number("cutoff") > sc.support_radius)
       r.add("effects.oxide_skin.cutoff", "expected <= kernel.support_radius (bonds start between neighbours)");

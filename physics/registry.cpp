@@ -1,5 +1,7 @@
 #include "physics/registry.hpp"
 
+#include "physics/material.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -152,6 +154,25 @@ std::vector<bool> SceneFacts::can_be_solid() const {
         (b.phase == Phase::solid || freezes))
       solid[static_cast<std::size_t>(b.material)] = true;
   return solid;
+}
+
+std::vector<bool> SceneFacts::can_be_fluid() const {
+  std::vector<bool> fluid(materials.size(), false);
+  const bool melts = has("phase_change");
+  for (const BodyFacts& b : bodies) {
+    if (b.material < 0 || static_cast<std::size_t>(b.material) >= materials.size() || !changes_phase(b.motion)) continue;
+    const auto m = static_cast<std::size_t>(b.material);
+    if (b.phase == Phase::fluid || (melts && m < melt_temperature_given.size() && melt_temperature_given[m]))
+      fluid[m] = true;
+  }
+  return fluid;
+}
+
+bool SceneFacts::any_can_be_fluid(const std::vector<int>& chosen) const {
+  const std::vector<bool> fluid = can_be_fluid();
+  for (std::size_t k = 0; k < fluid.size(); ++k)
+    if (fluid[k] && picks(chosen, static_cast<int>(k))) return true;
+  return false;
 }
 
 std::vector<bool> SceneFacts::free_materials() const {

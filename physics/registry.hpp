@@ -141,6 +141,11 @@ struct SceneFacts {
   // free fluid body that can freeze), and whether it forms a wall (a solid body that is not free;
   // an anchored solid is a wall until it melts).
   std::vector<bool> can_be_solid() const;
+  // Per material: whether it is, or can become, a free fluid (a fluid free or anchored body, or a
+  // solid one that can melt: phase_change and a melting temperature) with a surface to act on.
+  std::vector<bool> can_be_fluid() const;
+  // Whether any of `chosen` (empty: every material) can be a free fluid.
+  bool any_can_be_fluid(const std::vector<int>& chosen) const;
   std::vector<bool> walls() const;
   // Per material: whether a free or anchored body is made of it (walls never change phase or flow).
   std::vector<bool> free_materials() const;

@@ -345,11 +345,7 @@ EffectSpec surface_tension_spec() {
       r.add("effects.surface_tension", "needs effect 'surface' to find the free surface (its particles and normals)");
     if (!sc.has("pressure"))
       r.add("effects.surface_tension", "needs effect 'pressure': the fluid's pressure is what balances the tension");
-    const std::vector<int>& chosen = o.at("materials").materials;
-    const bool any = std::any_of(sc.bodies.begin(), sc.bodies.end(), [&](const BodyFacts& b) {
-      return (b.motion == Motion::free || b.motion == Motion::anchored) && picks(chosen, b.material) &&
-             (b.phase == Phase::fluid || (sc.has("phase_change") && sc.melt_temperature_given[static_cast<std::size_t>(b.material)]));
-    });
+    const bool any = sc.any_can_be_fluid(o.at("materials").materials);
     if (!any) r.add("effects.surface_tension", "no free body of its materials that is fluid or can melt: there is no free surface to act on");
     // Measured on configs/laplace_drop.yaml: KE 0.039 at t = 580 with rk1 (6e-8 with the quintic
     // kernel), and with rk0 a particle leaves the domain at t = 515.
