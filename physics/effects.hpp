@@ -46,20 +46,38 @@ class RKCorrection final : public Effect {
 
 // ---- equation of state -------------------------------------------------------------------
 // P of fluid particles from their density; each material's own law.
+// With `corrected_gradient`, also the kernel-gradient correction L of every owned particle, read
+// by the fluid force pass (FluidForces): for a fluid particle L_i = A_i^-1,
+// A_i = -sum_j V_j grad W_ij x_ij^T over all its neighbours (Bonet & Lok 1999), where A_i is
+// well conditioned (det A_i > 0.6: a full support or one completed by walls; a free-surface
+// particle's A has det near 1/2 and keeps L = I), the identity elsewhere. The pressure pair
+// i, j then uses L_ij grad W_ij with L_ij = (L_i + L_j) / 2 for two fluid particles and the fluid
+// particle's L for a fluid-solid pair: symmetric in i and j, so the pair forces stay equal and
+// opposite, and a linear pressure field is differentiated exactly where the supports are full
+// (the plain sum leaks a vertical hydrostatic gradient into a horizontal force on a sheared
+// lattice; see docs/validation.md, film flow).
 class Pressure final : public Effect {
  public:
-  Pressure(std::vector<Material> materials, double cfl) : materials_(std::move(materials)), cfl_(cfl) {}
+  Pressure(std::vector<Material> materials, double cfl, bool corrected)
+      : materials_(std::move(materials)), cfl_(cfl), corrected_(corrected) {}
   std::string name() const override { return "pressure"; }
   unsigned stages() const override { return kPreForce; }
-  bool needs_neighbors() const override { return false; }
-  void allocate(Particles& p) const override { p.allocate(Field::pressure); }
+  bool needs_neighbors() const override { return corrected_; }
+  void allocate(Particles& p) const override {
+    p.allocate(Field::pressure);
+    if (corrected_) p.allocate(Field::grad_correction);
+  }
   void pre_force(State& st) override;
   void dt_bounds(const State& st, std::vector<DtBound>& b) const override;
   void diagnostics(const State& st, std::vector<double>& d) const override;
 
  private:
+  template <int D>
+  void correct(State& st);
   std::vector<Material> materials_;
   double cfl_;  // Courant number (c + v) dt / hh
+  bool corrected_;
+  std::vector<double> volume_;  // scratch: m/rho of every particle
 };
 
 // ---- gradients ---------------------------------------------------------------------------

@@ -155,6 +155,29 @@ void Pressure::pre_force(State& st) {
     const Material& mat = materials_[static_cast<std::size_t>(p.material[i])];
     p.P[i] = mat.eos.pressure(p.rho.empty() ? mat.rho0 : p.rho[i], p.e.empty() ? 0.0 : p.e[i]);
   });
+  if (corrected_) dispatch_dim(st.dim(), [&](auto d) { correct<decltype(d)::value>(st); });
+}
+
+template <int D>
+void Pressure::correct(State& st) {
+  using V = VecD<D>;
+  using M = MatD<D>;
+  Particles& p = st.p;
+  const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
+  st.volumes(volume_);
+  for_each_owned(p, [&](std::size_t i) {
+    p.L[i] = Mat::Identity();
+    if (p.phase[i] != Phase::fluid) return;
+    const V xi = head<D>(p.x[i]);
+    M A = M::Zero();
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+      const std::uint32_t j = st.neighbors.j(i, q);
+      const V xij = xi - head<D>(p.x[j]);
+      A -= volume_[j] * grad.factor(q, xij.squaredNorm()) * xij * xij.transpose();
+    }
+    // A is -sum V_j f_ij x_ij x_ij^T, symmetric; its determinant is 1 for a full support.
+    if (A.determinant() > 0.6) p.L[i].template topLeftCorner<D, D>() = A.inverse();
+  });
 }
 
 void Pressure::dt_bounds(const State& st, std::vector<DtBound>& b) const {
@@ -256,6 +279,7 @@ void FluidForces::force(State& st) {
   const bool grad_rho = s_.density_gradient && !p.grad_rho.empty() && !p.rho.empty();
   const bool renorm = grad_rho && st.rk_order < 1;
   const bool grad_walls = !p.chi.empty();  // without walls, solid neighbours carry no fluid state
+  const bool corrected = pressure && !p.L.empty();  // Pressure's kernel-gradient correction
   std::vector<double>& vol = volume_;
   st.volumes(vol);
 
@@ -315,7 +339,12 @@ void FluidForces::force(State& st) {
               Psum += formula::artificial_viscosity_q<V>(u, xij, r2, hh, c_i, zeta) * (rho_av_i + Rho[j]);
             }
             const double cp = Vi * Vj * Psum;
-            for (int a = 0; a < D; ++a) F[a] -= cp * g[a];
+            if (corrected) {
+              const V gc = 0.5 * (corner<D>(p.L[i]) + corner<D>(p.L[j])) * g;
+              for (int a = 0; a < D; ++a) F[a] -= cp * gc[a];
+            } else {
+              for (int a = 0; a < D; ++a) F[a] -= cp * g[a];
+            }
           }
           if (viscous) {
             const double eta = 0.5 * (eta_i + Eta[j]);
@@ -372,7 +401,12 @@ void FluidForces::force(State& st) {
                   (p.rho[i] + p.rho[j]);
         }
         const double cp = Vi * Vj * Psum;
-        for (int a = 0; a < D; ++a) F[a] -= cp * g[a];
+        if (corrected) {
+          const V gc = pressure_correction<D>(p, i, j) * g;
+          for (int a = 0; a < D; ++a) F[a] -= cp * gc[a];
+        } else {
+          for (int a = 0; a < D; ++a) F[a] -= cp * g[a];
+        }
       }
       if (viscous) {
         V vi = v_i, vj = v_j;

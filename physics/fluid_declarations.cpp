@@ -136,24 +136,36 @@ EffectSpec pressure_spec() {
               "`-V_i V_j (P_i + P_j) grad W_ij`.";
   s.options = {number_option("cfl", "", "0.25", "Time-step bound `cfl hh / (c_max + v_max)` over fluid particles.")
                    .above(0)
-                   .at_most(1)};
+                   .at_most(1),
+               boolean_option("corrected_gradient", false,
+                              "Correct the kernel gradient of the pressure pairs, `L_ij grad W_ij` with `L_i = (sum_j V_j "
+                              "grad W_ij (x_j - x_i)^T)^-1` (Bonet & Lok 1999), symmetrised so momentum is conserved: a "
+                              "linear pressure is then differentiated exactly on a disordered or sheared lattice. For slow "
+                              "viscous flow under gravity (a film, a melt layer), where the plain sum turns the hydrostatic "
+                              "gradient into a spurious shear force; see [corrected pressure gradient]"
+                              "(#corrected-pressure-gradient). Plain kernels only.")};
   s.stages = kPreForce;  // its force term is summed in the fluid force pass
-  s.allocates = {Field::pressure};
-  s.reads_from_neighbours = {Field::pressure, Field::density};
+  s.allocates = {Field::pressure, Field::grad_correction};  // the second with corrected_gradient
+  s.reads_from_neighbours = {Field::pressure, Field::density, Field::grad_correction};
   s.pair_sums = true;
   s.dt_bounds = {"cfl"};
   s.columns = {{"max_density_error", "", "largest |rho / rho0 - 1| over fluid particles"}};
   s.rules = {{"`pressure` without `continuity` or `summation`", "`effects.pressure`",
               "needs a density: add effect 'continuity' or 'summation'"},
              {"fluid and solid bodies, `pressure` or `viscosity` on, no `walls`", "`effects`",
-              "fluid meets solid bodies: add effect 'walls' so solids push back on the fluid"}};
-  s.check = [](const SceneFacts& sc, const OptionValues&, RuleReport& r) {
+              "fluid meets solid bodies: add effect 'walls' so solids push back on the fluid"},
+             {"`corrected_gradient: true` with an `rk` kernel", "`effects.pressure.corrected_gradient`",
+              "corrects the plain kernel's gradient: the rk kernels are exact for linear fields already"}};
+  s.check = [](const SceneFacts& sc, const OptionValues& o, RuleReport& r) {
     need(sc.has("continuity") || sc.has("summation"), r, "effects.pressure",
          "needs a density: add effect 'continuity' or 'summation'");
     check_fluid_meets_solid(sc, r);
+    if (o.flag("corrected_gradient") && sc.rk_order >= 0)
+      r.add("effects.pressure.corrected_gradient",
+            "corrects the plain kernel's gradient: the rk kernels are exact for linear fields already");
   };
   s.create = [](const SceneFacts& sc, const OptionValues* o, const std::vector<int>&) {
-    return std::make_unique<Pressure>(sc.materials, o->number("cfl"));
+    return std::make_unique<Pressure>(sc.materials, o->number("cfl"), o->flag("corrected_gradient"));
   };
   return s;
 }

@@ -214,6 +214,9 @@ void SurfaceTension::apply_forces(State& st) {
   const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
   const double w0 = st.kernel.W0();
   const bool marangoni = s_.dsigma_dT != 0.0;
+  // With the corrected pressure gradient, the normal force takes the same corrected sum, so that
+  // a uniform P = sigma kappa still balances it.
+  const bool corrected = !p.L.empty();
   area_.assign(p.n_local, 0.0);
   kappa_.assign(p.n_local, 0.0);
   force_.assign(p.n_local, Vec::Zero());
@@ -221,7 +224,7 @@ void SurfaceTension::apply_forces(State& st) {
   for_each_owned(p, [&](std::size_t i) {
     if (!acted_on(p, i)) return;
     const V xi = head<D>(p.x[i]), n = head<D>(p.normal[i]);
-    V g = V::Zero(), dT = V::Zero();
+    V g = V::Zero(), gc = V::Zero(), dT = V::Zero();
     M B = M::Zero();
     const bool own = surface_fluid(p, i) && std::isfinite(p.curvature[i]);
     double wk = own ? w0 * p.curvature[i] : 0.0, w = own ? w0 : 0.0;
@@ -231,6 +234,7 @@ void SurfaceTension::apply_forces(State& st) {
       const double r2 = xij.squaredNorm();
       const V gij = st.volume(j) * grad.factor(q, r2) * xij;
       g += gij;
+      if (corrected) gc += pressure_correction<D>(p, i, j) * gij;
       if (marangoni && p.phase[j] == Phase::fluid && picks(s_.materials, p.material[j])) {
         dT += (p.T[j] - p.T[i]) * gij;
         B -= gij * xij.transpose();
@@ -242,7 +246,7 @@ void SurfaceTension::apply_forces(State& st) {
     }
     if (w <= 0.0) return;
     const double Vi = st.volume(i), kappa = wk / w;
-    force_[i] = widen<D>(V(2.0 * sigma_at(p, i) * kappa * Vi * g));
+    force_[i] = widen<D>(V(2.0 * sigma_at(p, i) * kappa * Vi * (corrected ? gc : g)));
     area_[i] = 2.0 * Vi * g.norm();
     kappa_[i] = kappa;
     if (marangoni && std::abs(B.determinant()) > 1e-6) {

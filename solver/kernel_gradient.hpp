@@ -125,4 +125,14 @@ class KernelGradient {
   const NeighborList* values_;
 };
 
+// The kernel-gradient correction of the pressure pair i, j (`pressure: {corrected_gradient:
+// true}`; physics/effects.hpp, Pressure, says why): the mean of the two fluid particles' L, or the
+// fluid one's for a fluid-solid pair; symmetric in i and j.
+template <int D>
+RHEO_INLINE MatD<D> pressure_correction(const Particles& p, std::size_t i, std::size_t j) {
+  const bool fi = p.phase[i] == Phase::fluid, fj = p.phase[j] == Phase::fluid;
+  if (fi && fj) return 0.5 * (corner<D>(p.L[i]) + corner<D>(p.L[j]));
+  return corner<D>(p.L[fi ? i : j]);
+}
+
 }  // namespace rheo

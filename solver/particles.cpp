@@ -24,6 +24,7 @@ bool Particles::has(Field f) const {
     case Field::bonds: return bonds.capacity() > 0;
     case Field::bond_phase: return bond_phase.capacity() > 0;
     case Field::curvature: return curvature.capacity() > 0;
+    case Field::grad_correction: return L.capacity() > 0;
     case Field::skin: return skin.capacity() > 0;
   }
   return false;
@@ -45,6 +46,7 @@ const char* field_name(Field f) {
     case Field::bonds: return "bonds";
     case Field::bond_phase: return "bond_phase";
     case Field::curvature: return "curvature (kappa)";
+    case Field::grad_correction: return "gradient correction (L)";
     case Field::skin: return "skin (oxide-skin bonds, depth)";
   }
   return "?";
@@ -92,6 +94,7 @@ void Particles::allocate(Field f) {
     case Field::bonds: alloc(bonds, n, BondList{}); break;
     case Field::bond_phase: alloc(bond_phase, n, Phase::fluid); break;
     case Field::curvature: alloc(curvature, n, 0.0); break;
+    case Field::grad_correction: alloc(L, n, Mat(Mat::Identity())); break;
     case Field::skin: alloc(skin, n, SkinList{}); break;
   }
 }

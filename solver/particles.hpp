@@ -33,6 +33,7 @@ enum class Field {
   bond_phase,     // the phase each particle's bonds were last updated for (what froze or melted)
   curvature,      // kappa, the free surface's curvature (surface_tension)
   skin,           // oxide-skin bond lists (partner ids, rest lengths, ages) and the depth under the surface
+  grad_correction,  // L, the kernel-gradient correction of the pressure pairs (pressure.corrected_gradient)
 };
 
 // The field's name in declarations and help texts.
@@ -135,6 +136,7 @@ struct Particles {
   std::vector<Phase> bond_phase;
   std::vector<double> curvature;
   std::vector<SkinList> skin;
+  std::vector<Mat> L;
 
   std::size_t size() const { return x.size(); }
   bool has(Field f) const;
@@ -151,6 +153,7 @@ struct Particles {
     visit("chi", chi); visit("rk", rk); visit("rk_fallback", rk_fallback);
     visit("e", e); visit("de", de); visit("T", T); visit("hold_T", hold_T); visit("bonds", bonds);
     visit("bond_phase", bond_phase); visit("curvature", curvature); visit("skin", skin);
+    visit("L", L);
   }
 
   // Visits the fields that pack() selects, as (vector&).
@@ -179,7 +182,7 @@ struct Particles {
     visit(Field::rk, rk); visit(Field::rk, rk_fallback);
     visit(Field::thermal, e); visit(Field::thermal, de); visit(Field::thermal, T); visit(Field::thermal, hold_T);
     visit(Field::bonds, bonds); visit(Field::bond_phase, bond_phase); visit(Field::curvature, curvature);
-    visit(Field::skin, skin);
+    visit(Field::skin, skin); visit(Field::grad_correction, L);
   }
 
   // Appends one owned particle with core fields set; optional fields get zero/default values.

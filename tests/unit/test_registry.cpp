@@ -23,7 +23,7 @@ std::vector<std::string> shipped_scenes() {
 const Field kOptionalFields[] = {Field::density,   Field::pressure,     Field::velocity_grad, Field::density_grad,
                                  Field::viscosity, Field::surface,      Field::coordination,  Field::shifting,
                                  Field::interface, Field::rk,           Field::thermal,       Field::bonds,
-                                 Field::bond_phase, Field::curvature};
+                                 Field::bond_phase, Field::curvature, Field::skin, Field::grad_correction};
 
 TEST(Registry, ShippedScenesAllocateDeclaredFieldsAndReportDeclaredBoundsAndColumns) {
   const auto scenes = shipped_scenes();
