@@ -90,8 +90,10 @@ effects:
 time: {dt: 0.1, steps: 400}
 )yaml";
 
-TEST(Engine, PlainKernelConservesMomentumInAPeriodicBox) {
-  const Scene sc = load_scene_text(kPeriodic, "periodic.yaml");
+// Momentum to round-off over 400 steps of a jittered periodic box (plain kernel: every pair force
+// is antisymmetric), with the plain or the corrected pressure gradient.
+void expect_momentum_conserved(const std::vector<std::string>& sets) {
+  const Scene sc = load_scene_text(kPeriodic, "periodic.yaml", sets);
   auto momentum = [](const Particles& p) {
     Vec m = Vec::Zero();
     double scale = 0.0;
@@ -119,6 +121,52 @@ TEST(Engine, PlainKernelConservesMomentumInAPeriodicBox) {
   for (std::size_t i = 0; i < sim->state().p.n_local; ++i) mass += sim->state().p.m[i];
   EXPECT_EQ(mass, mass0);
   EXPECT_EQ(sim->state().p.n_local, 256u);
+}
+
+TEST(Engine, PlainKernelConservesMomentumInAPeriodicBox) { expect_momentum_conserved({}); }
+
+// (L_i + L_j) / 2 is symmetric in i, j: the corrected pressure pairs are equal and opposite too.
+TEST(Engine, CorrectedPressureGradientConservesMomentum) {
+  expect_momentum_conserved({"effects.pressure.corrected_gradient=true"});
+}
+
+// Bulk particles of the jittered box get a correction L_i away from the identity (the lattice is
+// disordered), whose inverse is A_i; the correction field exists only when asked for; with an
+// rk kernel it is refused, with the file and key named.
+TEST(Engine, CorrectedPressureGradientIsAllocatedOnlyWhenAskedAndInvertsTheMoments) {
+  auto plain = make_simulation(load_scene_text(kPeriodic, "periodic.yaml"));
+  plain->setup();
+  EXPECT_FALSE(plain->state().p.has(Field::grad_correction));
+  auto sim = make_simulation(load_scene_text(kPeriodic, "periodic.yaml", {"effects.pressure.corrected_gradient=true"}));
+  sim->setup();
+  const State& st = sim->state();
+  const Particles& p = st.p;
+  ASSERT_TRUE(p.has(Field::grad_correction));
+  const auto grad = KernelGradient::plain_kernel(st.kernel, st.neighbors);
+  double off_identity = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    for (std::size_t q = st.neighbors.begin(i); q < st.neighbors.end(i); ++q) {
+      const std::uint32_t j = st.neighbors.j(i, q);
+      const Eigen::Vector2d xij = (p.x[i] - p.x[j]).head<2>();
+      A -= st.volume(j) * grad.factor(q, xij.squaredNorm()) * xij * xij.transpose();
+    }
+    const Eigen::Matrix2d L = p.L[i].topLeftCorner<2, 2>();
+    off_identity = std::max(off_identity, (L - Eigen::Matrix2d::Identity()).norm());
+    worst = std::max(worst, (L * A - Eigen::Matrix2d::Identity()).norm());
+  }
+  EXPECT_GT(off_identity, 0.01);
+  EXPECT_LT(worst, 1e-12);
+  try {
+    load_scene_text(kPeriodic, "periodic.yaml", {"effects.pressure.corrected_gradient=true", "kernel.type=rk1"});
+    ADD_FAILURE() << "accepted with rk1";
+  } catch (const SceneError& e) {
+    ASSERT_EQ(e.messages.size(), 1u) << e.what();
+    EXPECT_NE(e.messages[0].find("periodic.yaml:"), std::string::npos) << e.messages[0];
+    EXPECT_NE(e.messages[0].find("effects.pressure.corrected_gradient: corrects the plain kernel's gradient"),
+              std::string::npos)
+        << e.messages[0];
+  }
 }
 
 TEST(Engine, RKKernelDoesNotConserveMomentumExactly) {

@@ -124,6 +124,54 @@ TEST(Validation, CouetteMovingWall20Across) {
   EXPECT_LT(err, 0.02);
 }
 
+// A viscous film down an incline (configs/film_flow.yaml): the row-mean velocity of every row
+// of the film against Nusselt's half parabola u(y) = (g_x / nu) (d y - y^2 / 2) at t = 400, 600
+// and 800 (steady after a few d^2 / nu = 200), relative to the surface speed U. With the
+// corrected pressure gradient the worst row is within 3 % of U (measured 1.6-1.8 %); with the
+// plain sum the sheared lattice turns the hydrostatic gradient into a shear force and the film
+// runs away (measured 0.37, 0.66, 0.84 of U too fast at those times). The plain run is asserted
+// too, as the measure of what the correction is for: if it ever holds, the scene no longer
+// tests it.
+double film_worst_row_error(const std::vector<std::string>& sets, std::vector<double>* series) {
+  const Scene sc = load_scene(test::config("film_flow.yaml"), sets);
+  const double d = 20.0, gx = 2.5e-5, nu = 2.0, U = gx * d * d / (2.0 * nu);
+  double worst = 0.0, next = 400.0;
+  test::run(sc, [&](Simulation& s) {
+    if (s.state().time < next - 1e-9) return;
+    next += 200.0;
+    const Particles& p = s.state().p;
+    std::vector<double> u(20, 0.0), n(20, 0.0);
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      if (p.phase[i] != Phase::fluid) continue;
+      const int row = std::clamp(static_cast<int>(std::floor(p.x[i][1])), 0, 19);
+      u[static_cast<std::size_t>(row)] += p.v[i][0];
+      n[static_cast<std::size_t>(row)] += 1.0;
+    }
+    double w = 0.0;
+    for (std::size_t r = 0; r < 20; ++r) {
+      if (n[r] == 0.0) continue;
+      const double y = static_cast<double>(r) + 0.5;
+      w = std::max(w, std::abs(u[r] / n[r] - gx / nu * (d * y - 0.5 * y * y)) / U);
+    }
+    series->push_back(w);
+    worst = std::max(worst, w);
+  });
+  return worst;
+}
+
+TEST(Validation, FilmFlowKeepsNusseltsProfileWithTheCorrectedPressureGradient) {
+  std::vector<double> corrected, plain;
+  const double e_corrected = film_worst_row_error({}, &corrected);
+  const double e_plain = film_worst_row_error({"effects.pressure.corrected_gradient=false"}, &plain);
+  ASSERT_EQ(corrected.size(), 3u);
+  ASSERT_EQ(plain.size(), 3u);
+  std::printf("film flow: worst row |u - u_exact| / U at t = 400, 600, 800: corrected %.4f %.4f %.4f, "
+              "plain %.4f %.4f %.4f\n",
+              corrected[0], corrected[1], corrected[2], plain[0], plain[1], plain[2]);
+  EXPECT_LT(e_corrected, 0.03);
+  EXPECT_GT(e_plain, 0.2);
+}
+
 // Kinetic energy decay rate of configs/taylor_green.yaml against 4 nu k^2, fitted (least squares
 // on ln KE) over the first three e-foldings, before round-off noise and lattice noise dominate.
 TEST(Validation, TaylorGreenDecayRate) {
