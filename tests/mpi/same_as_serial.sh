@@ -20,7 +20,7 @@ mpirun=(mpirun --oversubscribe --allow-run-as-root --bind-to none)
 cases=("$@")
 [ ${#cases[@]} -gt 0 ] || cases=(dam_break:300 taylor_green:200 poiseuille:200 ice_drop:200 ice_cubes:200 dam_break_3d:60
                                   melt_bar:300:effects.heating.rate=0.2 cooling_rod:300 stability/radiating_splash:300
-                                  stability/rayleigh_benard:300 stability/melting_wall:1500 melt:300)
+                                  stability/rayleigh_benard:300 stability/melting_wall:1500 melt:300 film_flow:200)
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 for c in "${cases[@]}"; do
   IFS=: read -r scene steps set <<< "$c"
