@@ -112,6 +112,8 @@ def apply_options(sc, opts, dt_fixed):
         fx.pop("shifting", None)
     if "adaptive" in opts:
         sc["time"]["adaptive"] = True
+    if "plain_gradient" in opts:
+        fx["pressure"]["corrected_gradient"] = False
     if "fixed_dt" in opts:
         sc["time"]["adaptive"] = False
         sc["time"]["dt"] = dt_fixed
@@ -459,8 +461,55 @@ class OxidisedDrop:
         return 100.0 * abs(self.height_ratio(out) / self.reference - 1.0)
 
 
+class FilmFlow:
+    """configs/film_flow.yaml (a viscous film 20 deep down an incline, hydrostatic pressure 2000
+    times the wall shear stress) at n particles across its depth, to t = 600: the worst row-mean
+    velocity against Nusselt's half parabola, in % of the surface speed. The rk kernels run without
+    `corrected_gradient` (refused with them: their gradients are exact for linear fields already);
+    the option `plain_gradient` is the plain pressure sum with the scene's kernel."""
+    name, label = "film_flow", "viscous film down an incline, 20 deep, t = 600"
+    resolutions = [10, 20, 30]  # particles across the depth
+    metric = "worst row |u - u_exact| / U (%)"
+    options = ["plain_gradient"]
+    target = 3.0  # %
+    depth, length, gx, nu = 20.0, 100.0, 2.5e-5, 2.0
+
+    def scene(self, n, kernel, opts):
+        sc = load("film_flow.yaml")
+        s = self.depth / n
+        sc["domain"]["lo"] = [0.0, -3.5 * s]
+        film, floor = sc["bodies"]
+        for b in (film, floor):
+            b["lattice"].update({"spacing": s, "origin": [0.0, 0.0], "offset": 0.5})
+            b["mass"] = s * s
+        floor["shape"]["lo"] = [0.0, -3 * s]
+        if kernel.startswith("rk"):
+            sc["effects"]["pressure"]["corrected_gradient"] = False
+        set_kernel(sc, kernel, s)
+        sc["time"]["dt"] = 0.1 * s
+        sc["time"]["end_time"] = 600.0
+        sc["output"] = {"every_time": 600.0, "thermo_every": 1000}
+        apply_options(sc, opts, 0.05 * s)
+        self.s = s
+        return sc
+
+    def error(self, out, n):
+        t, x, d = frames(out)[-1]
+        s, U = self.depth / n, self.gx * self.depth ** 2 / (2 * self.nu)
+        fluid = d["phase"] == 0
+        y, u = x[fluid, 1], d["velocity"][fluid, 0]
+        rows = np.clip(np.floor(y / s).astype(int), 0, n - 1)
+        worst = 0.0
+        for r in range(n):
+            yc = (r + 0.5) * s
+            exact = self.gx / self.nu * (self.depth * yc - 0.5 * yc * yc)
+            worst = max(worst, abs(u[rows == r].mean() - exact) / U)
+        return 100.0 * worst
+
+
 SPACING_LADDERS = ("stefan", "surface_flux")  # ladders given as spacings, reported as 1 / spacing
-PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium(), OscillatingDrop(), OxidisedDrop()]
+PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium(), OscillatingDrop(), OxidisedDrop(),
+            FilmFlow()]
 
 
 def study(args):
@@ -741,7 +790,7 @@ def main():
     ap.add_argument("--docs-dir", default=os.path.join(ROOT, "docs"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="two resolutions per ladder (a smoke test)")
-    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break gallium drop_oscillation oxidised_drop)")
+    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break gallium drop_oscillation oxidised_drop film_flow)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from OUT/study.csv")
     ap.add_argument("--keep", action="store_true", help="keep the runs' frames")
     args = ap.parse_args()

@@ -51,8 +51,7 @@ target_compile_definitions(long_validation_tests PRIVATE RHEO_VALIDATION_LONG=1)
 
 # Validation checks that do not pass yet, kept visible but out of the default run:
 # `ctest -L validation_open`.
-rheo_test_executable(open_validation_tests validation_open 900 validation/test_dam_break_front.cpp
-                     validation/test_surface_tension_open.cpp)
+rheo_test_executable(open_validation_tests validation_open 900 validation/test_dam_break_front.cpp)
 
 set(RHEO_PYTHON /usr/bin/python3 CACHE FILEPATH
     "Python with numpy, matplotlib, vtk and yaml for the postprocessing tests")

@@ -234,6 +234,41 @@ TEST(SurfaceTensionValidation, StaticSphereHasTheLaplacePressure) {
   EXPECT_LT(f.capillary, 1e-3);
 }
 
+#if !RHEO_VALIDATION_LONG
+// configs/thermocapillary_layer.yaml: the mean u of the liquid particles within half a depth of
+// the middle, row by row, averaged over t in [600, 1200] (every 10 steps; settled after the
+// surface has tilted, t = 500), against u(y) = (tau d / (4 mu)) (3 (y/d)^2 - 2 y/d), d = 20.
+// Measured: worst row 2.1 % of U (y = 18.5); the net flux of the rows' means +0.01 U d. Without
+// the corrected pressure gradient the profile is 20-30 % of U off (configs/README.md).
+TEST(SurfaceTensionValidation, ThermocapillaryLayerHasTheReturnFlowProfile) {
+  const Scene sc = load_scene(test::config("thermocapillary_layer.yaml"));
+  const double tau = -1e-3, mu = 2.0, d = 20.0, U = tau * d / (4.0 * mu);
+  std::vector<double> u(20, 0.0), n(20, 0.0);
+  test::run(sc, [&](Simulation& s) {
+    if (s.state().time < 600.0 || s.state().step % 10) return;
+    const Particles& p = s.state().p;
+    for (std::size_t i = 0; i < p.n_local; ++i) {
+      if (p.phase[i] != Phase::fluid || std::abs(p.x[i][0] - 100.0) > 0.5 * d) continue;
+      const int row = std::min(19, std::max(0, static_cast<int>(std::floor(p.x[i][1]))));
+      u[static_cast<std::size_t>(row)] += p.v[i][0];
+      n[static_cast<std::size_t>(row)] += 1.0;
+    }
+  });
+  double worst = 0.0, flux = 0.0;
+  for (int row = 0; row < 20; ++row) {
+    ASSERT_GT(n[static_cast<std::size_t>(row)], 0.0) << row;
+    const double y = row + 0.5, eta = y / d, exact = U * (3.0 * eta * eta - 2.0 * eta);
+    const double measured = u[static_cast<std::size_t>(row)] / n[static_cast<std::size_t>(row)];
+    std::printf("  y = %4.1f: u / U = %+.4f, exact %+.4f\n", y, measured / U, exact / U);
+    worst = std::max(worst, std::abs(measured - exact) / std::abs(U));
+    flux += measured;
+  }
+  std::printf("thermocapillary layer: worst |u - exact| = %.4f U, net flux %+.4f U d\n", worst, flux / (U * d));
+  EXPECT_LT(worst, 0.03);
+  EXPECT_LT(std::abs(flux / (U * d)), 0.03);
+}
+#endif
+
 #if RHEO_VALIDATION_LONG
 // Long form only (33 552 particles, 141 s on 2 threads: +2.73 %). A sphere of radius 20
 // spacings (cubic lattice, nu = 0.2) started in the n = 2 mode
