@@ -481,7 +481,7 @@ class FilmFlow:
         film, floor = sc["bodies"]
         for b in (film, floor):
             b["lattice"].update({"spacing": s, "origin": [0.0, 0.0], "offset": 0.5})
-            b["mass"] = s * s
+        floor["mass"] = s * s  # the film's masses follow its hydrostatic density (the scene's start)
         floor["shape"]["lo"] = [0.0, -3 * s]
         if kernel.startswith("rk"):
             sc["effects"]["pressure"]["corrected_gradient"] = False

@@ -30,10 +30,13 @@ bool long_form() {
 
 // The scene of a case: short form as written; long form with ten times the steps and the
 // case's long settings.
-Scene stability_scene(const std::string& name, std::vector<std::string> long_settings = {}) {
+// `settings` apply to both forms, `long_settings` to the long form only.
+Scene stability_scene(const std::string& name, std::vector<std::string> long_settings = {},
+                      const std::vector<std::string>& settings = {}) {
   const std::string path = test::config("stability/" + name + ".yaml");
-  if (!long_form()) return load_scene(path);
-  const Scene short_form = load_scene(path);
+  if (!long_form()) return load_scene(path, settings);
+  const Scene short_form = load_scene(path, settings);
+  long_settings.insert(long_settings.begin(), settings.begin(), settings.end());
   long_settings.push_back("time.steps=" + std::to_string(10 * short_form.time.steps));
   return load_scene(path, long_settings);
 }
@@ -229,8 +232,8 @@ TEST(Stability, StillTank) {
 }
 
 // ---- high-speed dam-break impact ------------------------------------------------------------
-TEST(Stability, DamBreakImpact) {
-  const Scene sc = stability_scene("dam_break_impact");
+void dam_break_impact(const std::vector<std::string>& sets, const char* label) {
+  const Scene sc = stability_scene("dam_break_impact", {}, sets);
   const double g = 2e-3, c = 1.0, rho0 = 1.0, H = 20.0;
   const double u_impact = 0.15 + std::sqrt(2 * g * H);  // throw + free-fall collapse speed
   // Density band from acoustics: a sudden change of speed u changes the density by at most
@@ -250,14 +253,22 @@ TEST(Stability, DamBreakImpact) {
         peak_step = s.state().step;
       }
   });
-  guard.finish("dam-break impact");
+  guard.finish(label);
   const double joukowsky = rho0 * c * u_impact + rho0 * g * H, stagnation = 0.5 * rho0 * u_impact * u_impact;
-  std::printf("dam-break impact: u_impact %.3f; peak wall pressure %.4g at step %lld = %.3f rho u^2; "
+  std::printf("%s: u_impact %.3f; peak wall pressure %.4g at step %lld = %.3f rho u^2; "
               "bounds: > %.4g (0.5 rho u^2), < %.4g (rho c u + rho g H)\n",
-              u_impact, p_peak, static_cast<long long>(peak_step), p_peak / (rho0 * u_impact * u_impact),
+              label, u_impact, p_peak, static_cast<long long>(peak_step), p_peak / (rho0 * u_impact * u_impact),
               stagnation, joukowsky);
   EXPECT_GT(p_peak, stagnation);
   EXPECT_LT(p_peak, joukowsky);
+}
+
+TEST(Stability, DamBreakImpact) { dam_break_impact({}, "dam-break impact"); }
+
+// The same impact with the corrected pressure gradient: splashes and the jet's thin tip have
+// poorly conditioned moments (they keep L = I), the bulk is corrected; the same bounds hold.
+TEST(Stability, DamBreakImpactCorrectedGradient) {
+  dam_break_impact({"effects.pressure.corrected_gradient=true"}, "dam-break impact, corrected gradient");
 }
 
 // ---- violent sloshing -----------------------------------------------------------------------
