@@ -238,17 +238,21 @@ TEST(SurfaceTensionValidation, StaticSphereHasTheLaplacePressure) {
 // configs/thermocapillary_layer.yaml: the mean u of the liquid particles within half a depth of
 // the middle, row by row, averaged over t in [600, 1200] (every 10 steps; settled after the
 // surface has tilted, t = 500), against u(y) = (tau d / (4 mu)) (3 (y/d)^2 - 2 y/d), d = 20.
-// Measured: worst row 2.1 % of U (y = 18.5); the net flux of the rows' means +0.01 U d. Without
+// Measured: worst row 2.07 % of U (y = 18.5); the net flux of the rows' means +0.007 U d; T within
+// 0.11 of x within 4 d of the middle. Without
 // the corrected pressure gradient the profile is 20-30 % of U off (configs/README.md).
 TEST(SurfaceTensionValidation, ThermocapillaryLayerHasTheReturnFlowProfile) {
   const Scene sc = load_scene(test::config("thermocapillary_layer.yaml"));
   const double tau = -1e-3, mu = 2.0, d = 20.0, U = tau * d / (4.0 * mu);
   std::vector<double> u(20, 0.0), n(20, 0.0);
+  double T_off = 0.0;  // the largest |T - x| of the liquid far from the ends: the linear field held
   test::run(sc, [&](Simulation& s) {
     if (s.state().time < 600.0 || s.state().step % 10) return;
     const Particles& p = s.state().p;
     for (std::size_t i = 0; i < p.n_local; ++i) {
-      if (p.phase[i] != Phase::fluid || std::abs(p.x[i][0] - 100.0) > 0.5 * d) continue;
+      if (p.phase[i] != Phase::fluid) continue;
+      if (std::abs(p.x[i][0] - 100.0) < 4.0 * d) T_off = std::max(T_off, std::abs(p.T[i] - p.x[i][0]));
+      if (std::abs(p.x[i][0] - 100.0) > 0.5 * d) continue;
       const int row = std::min(19, std::max(0, static_cast<int>(std::floor(p.x[i][1]))));
       u[static_cast<std::size_t>(row)] += p.v[i][0];
       n[static_cast<std::size_t>(row)] += 1.0;
@@ -263,8 +267,11 @@ TEST(SurfaceTensionValidation, ThermocapillaryLayerHasTheReturnFlowProfile) {
     worst = std::max(worst, std::abs(measured - exact) / std::abs(U));
     flux += measured;
   }
-  std::printf("thermocapillary layer: worst |u - exact| = %.4f U, net flux %+.4f U d\n", worst, flux / (U * d));
+  std::printf("thermocapillary layer: worst |u - exact| = %.4f U, net flux %+.4f U d; largest |T - x| within 4 d of "
+              "the middle %.4f\n",
+              worst, flux / (U * d), T_off);
   EXPECT_LT(worst, 0.03);
+  EXPECT_LT(T_off, 0.5);  // tau is dsigma_dT dT/dx: T = x to within a quarter of a percent of its range
   EXPECT_LT(std::abs(flux / (U * d)), 0.03);
 }
 #endif
