@@ -239,8 +239,8 @@ TEST(SurfaceTensionValidation, StaticSphereHasTheLaplacePressure) {
 // the middle, row by row, averaged over t in [600, 1200] (every 10 steps; settled after the
 // surface has tilted, t = 500), against u(y) = (tau d / (4 mu)) (3 (y/d)^2 - 2 y/d), d = 20.
 // Measured: worst row 2.07 % of U (y = 18.5); the net flux of the rows' means +0.007 U d; T within
-// 0.11 of x within 4 d of the middle. Without
-// the corrected pressure gradient the profile is 20-30 % of U off (configs/README.md).
+// 0.11 of x within 4 d of the middle. Without the corrected pressure gradient the profile is
+// 20-30 % of U off (configs/README.md).
 TEST(SurfaceTensionValidation, ThermocapillaryLayerHasTheReturnFlowProfile) {
   const Scene sc = load_scene(test::config("thermocapillary_layer.yaml"));
   const double tau = -1e-3, mu = 2.0, d = 20.0, U = tau * d / (4.0 * mu);
