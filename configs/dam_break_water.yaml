@@ -3,6 +3,17 @@
 # Resolution L/40 (3200 fluid particles); runs in well under a minute on 2 cores.
 # Sound speed 20 m/s, 10 x sqrt(g 2L) = 1.7 m/s and about 6 x the shallow-water front speed
 # 2 sqrt(g 2L) = 3.4 m/s, the largest speed the flow can reach.
+# Physical settings only: water's density and molecular viscosity (1e-3 Pa s), gravity; no
+# artificial viscosity. Numerical choices: the sound speed above (the weakly compressible model's
+# Mach number stays under 0.1: density errors under 1 %); density by continuity with the
+# solver's default delta-SPH diffusion (it removes pressure noise, not momentum); adaptive dt
+# (the CFL bound decides). The surge front follows the numerical solutions of the same ideal
+# problem (Koshizuka & Oka's MPS computation and an SPH solution after Violeau 2012,
+# tests/validation/data/dam_break_front.csv): within 1.6 % of their mean for T in [0.5, 2.7] at
+# this resolution, 2.8 % at L/20, 2.5 % at L/80 (tests/validation, DamBreakFront; the front is
+# the leading particle's centre plus half a spacing, the edge of the volume it stands for). The
+# experiment lags all of them by 10-19 % (gate removal, bed friction, 3D effects), which a 2D
+# laminar model does not represent.
 # Compare with: postprocess/dam_break_front.py OUTDIR (front Z = x/L against T = t sqrt(2g/L)).
 title: Dam break, water, Koshizuka & Oka geometry (SI)
 dimension: 2
@@ -43,13 +54,6 @@ effects:
   continuity: {}
   pressure: {}
   viscosity: {}
-  # Monaghan artificial viscosity (raw velocity difference) on fluid and fluid-wall pairs, the
-  # treatment of dynamic-boundary WCSPH codes: its effective viscosity, about
-  # zeta h c / 8 = 1e-3 m^2/s, and the friction it puts on the floor stand in for the bottom
-  # friction and turbulent dissipation that a laminar 2D model lacks. With water's molecular
-  # viscosity alone ({coefficient: 0.1} reconstructed, fluid pairs only) the front runs 18 %
-  # ahead of the experiment at T = 2.3, as inviscid flow does (README, "Dam break").
-  artificial_viscosity: {coefficient: 0.1, reconstruct: false, walls: true}
   walls: {}
   gravity: {acceleration: [0, -9.81]}
 time:
@@ -57,4 +61,4 @@ time:
   adaptive: true
   end_time: 0.26               # s, T = t sqrt(2g/L) = 3.0
 output:
-  every_time: 0.01             # s: 22 frames before T = 2.5
+  every_time: 0.01             # s: 23 frames before T = 2.7

@@ -30,6 +30,8 @@ import subprocess
 import sys
 import time
 
+from dam_break_reference import front as dam_break_front
+from dam_break_reference import numerical as dam_break_reference
 from rheo_log import cpu_model, stage_rows, summary
 
 try:
@@ -281,17 +283,19 @@ class SurfaceFlux:
         return 100.0 * float(np.max(np.abs(d["temperature"] - exact))) / rise
 
 
-KO = [(0, 1.000), (0.381, 1.111), (0.769, 1.252), (1.153, 1.505), (1.537, 1.892), (1.935, 2.241),
-      (2.323, 2.615), (2.719, 3.003), (3.096, 3.624)]
-
 
 class DamBreak:
-    name, label = "dam_break", "water dam break (Koshizuka & Oka), T <= 2.5"
+    """configs/dam_break_water.yaml (physical settings, no artificial viscosity) at n particles
+    across the column width L: the worst front error against the mean of the two numerical
+    solutions of tests/validation/data/dam_break_front.csv (Koshizuka & Oka's MPS, an SPH solution
+    after Violeau 2012) for T in [0.5, 2.7]; the front is the leading particle (droplets more than
+    3 spacings ahead skipped) plus half a spacing. The experiment lags them by 10-19 %."""
+    name, label = "dam_break", "water dam break, front vs the numerical references, T in [0.5, 2.7]"
     config = "dam_break_water.yaml"
-    resolutions = [10, 15, 20]  # particles across the column width L
-    metric = "worst front error vs Koshizuka & Oka (%)"
+    resolutions = [20, 30, 40]  # particles across the column width L
+    metric = "worst front error vs the mean of MPS and SPH references (%)"
     options = ["summation", "shifting", "fixed_dt"]
-    target = 3.0  # %, issue 5
+    target = 3.0  # %, the issue's
 
     def scene(self, n, kernel, opts):
         sc = load("dam_break_water.yaml")
@@ -306,7 +310,7 @@ class DamBreak:
         sc["domain"]["lo"] = [-w - 0.05 * s, -w - 0.05 * s]
         sc["domain"]["hi"] = [4 * L + w + 0.05 * s, 0.7]
         set_kernel(sc, kernel, s)
-        sc["time"]["end_time"] = 0.2175  # T = 2.52
+        sc["time"]["end_time"] = 0.236  # T = 2.74
         sc["output"] = {"every_time": 0.005, "thermo_every": 100}
         apply_options(sc, opts, 0.5 * 0.1 * s / (20.0 + 3.4))  # half the CFL bound at the top speed
         self.s = s
@@ -317,16 +321,10 @@ class DamBreak:
         worst = 0.0
         for t, x, d in frames(out):
             T = t * math.sqrt(2 * g / L)
-            if T < 0.2 or T > 2.5 + 1e-9:
+            if T < 0.5 - 1e-9 or T > 2.7 + 1e-9:
                 continue
-            xs = np.sort(x[d["phase"] == 0, 0])[::-1]
-            front = xs[-1]
-            for k in range(len(xs) - 1):
-                if xs[k] - xs[k + 1] < 3 * self.s:
-                    front = xs[k]
-                    break
-            ko = np.interp(T, [p[0] for p in KO], [p[1] for p in KO])
-            worst = max(worst, abs(front / L / ko - 1.0))
+            front = dam_break_front(x[d["phase"] == 0, 0], self.s)
+            worst = max(worst, abs(front / L / dam_break_reference(T) - 1.0))
         return 100.0 * worst
 
 

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Sets everything up (Debian packages, build) and runs the default test suite:
 # unit, command-line, ParaView, validation, stability (short form), fuzz (short form) and MPI
-# tests (6.5 to 9 minutes on 2 cores in the last runs, the builds included). The long stability
-# forms (label stability_long) and checks that do not pass yet (label validation_open), the PySPH side-by-side check (label benchmark) and the
-# long forms of the round-trip (label scenes_long), kill -9 (label kill_long) and fuzzer
-# (label fuzz_long, tests/fuzz/README.md) tests are left out: ctest -L validation_open,
-# ctest -L kill_long, ctest -L fuzz_long.
+# tests (about 18 minutes on 2 cores in the last runs, the builds included). The long forms of
+# the validation (label validation_long) and stability (label stability_long), the PySPH
+# side-by-side check (label benchmark) and the long forms of the round-trip (label scenes_long),
+# kill -9 (label kill_long) and fuzzer (label fuzz_long, tests/fuzz/README.md) tests are left
+# out: ctest -L validation_long, ctest -L kill_long, ctest -L fuzz_long. The label
+# validation_open (checks that do not pass yet) is left out too; it holds none today.
 # The MPI build (build-mpi, scripts/setup_mpi.sh) is built too, and the tests labelled mpi
 # compare its runs on 1 to 4 ranks with the serial build's.
 # Usage: scripts/test.sh [extra ctest arguments]

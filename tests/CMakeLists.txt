@@ -39,6 +39,7 @@ rheo_test_executable(validation_tests validation 900
   validation/test_gallium.cpp
   validation/test_ice_water.cpp
   validation/test_solid_scenes.cpp
+  validation/test_dam_break_front.cpp
 )
 
 # Long forms of the validation (`ctest -L validation_long`, about 45 minutes on 2 cores): the
@@ -46,12 +47,9 @@ rheo_test_executable(validation_tests validation 900
 # across, the settled static drop of radius 40 (surface tension). The Ra = 1e6 case does not
 # pass yet (80 across: Nu -8 %, u_max -10 %, v_max -8 %).
 rheo_test_executable(long_validation_tests validation_long 7200 validation/test_buoyancy.cpp validation/test_gallium.cpp
-                     validation/test_surface_tension.cpp)
+                     validation/test_surface_tension.cpp validation/test_dam_break_front.cpp)
 target_compile_definitions(long_validation_tests PRIVATE RHEO_VALIDATION_LONG=1)
 
-# Validation checks that do not pass yet, kept visible but out of the default run:
-# `ctest -L validation_open`.
-rheo_test_executable(open_validation_tests validation_open 900 validation/test_dam_break_front.cpp)
 
 set(RHEO_PYTHON /usr/bin/python3 CACHE FILEPATH
     "Python with numpy, matplotlib, vtk and yaml for the postprocessing tests")
