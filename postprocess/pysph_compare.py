@@ -25,8 +25,11 @@ Errors, computed here the same way from both codes' output files:
     largest speed against U exp(-8 pi^2 t / Re) ("linf") and of the kinetic energy;
   - dam break: the surge front, Z = x_front / L against T = t sqrt(2 g / L), x from the left
     wall's face, L = 34/33 m the column width from that face, the front the largest fluid x
-    with another fluid particle within 3 dx behind it (postprocess/dam_break_front.py's rule);
-    the error is the worst |Z / Z_Koshizuka_Oka - 1| over the frames with T <= 2.5.
+    with another fluid particle within 3 dx behind it plus half a spacing
+    (postprocess/dam_break_reference.py's rule); the error is the worst |Z / Z_ref - 1| over the
+    frames with T in [0.5, 2.7], Z_ref the mean of the two numerical solutions of the same
+    problem (tests/validation/data/dam_break_front.csv: Koshizuka & Oka's MPS, an SPH solution
+    after Violeau 2012; the experiment lags them by 10-20 %).
 
     /usr/bin/python3 postprocess/pysph_compare.py                  # the full comparison, ~6 min
     /usr/bin/python3 postprocess/pysph_compare.py --quick --json q.json   # a smoke test, ~1 min
@@ -58,10 +61,7 @@ except ImportError as e:  # pragma: no cover
     print("pysph_compare.py needs numpy and vtk (Debian: python3-numpy python3-vtk9): %s" % e)
     sys.exit(77)
 
-# The experiment, from postprocess/dam_break_front.py (Koshizuka & Oka 1996: T, Z).
-KOSHIZUKA_OKA = np.array([
-    (0.0, 1.000), (0.381, 1.111), (0.769, 1.252), (1.153, 1.505), (1.537, 1.892),
-    (1.935, 2.241), (2.323, 2.615), (2.719, 3.003), (3.096, 3.624)])
+import dam_break_reference  # noqa: E402  (the dam-break front and its references)
 
 RE, U, C0 = 100.0, 1.0, 10.0           # pysph/examples/taylor_green.py: L = 1, U = 1, c0 = 10 U
 DAM_DX, DAM_G = 0.03, 9.81              # pysph/examples/dam_break_2d.py: dx, g
@@ -227,26 +227,17 @@ def tg_errors(t, x, y, u, v, m):
                 ke=float(np.sum(m * speed ** 2) / np.sum(m * speed_e ** 2) - 1.0))
 
 
-def leading_edge(xs, spacing):
-    """postprocess/dam_break_front.py's front: the largest x that has another fluid particle
-    within 3 spacings behind it (isolated droplets ahead are skipped)."""
-    fx = np.sort(xs)[::-1]
-    for k in range(len(fx) - 1):
-        if fx[k] - fx[k + 1] < 3.0 * spacing:
-            return float(fx[k])
-    return float(fx[-1])
-
-
-def front_rows(frames, tmax=2.5):
-    """frames: [(t, fluid x measured from the wall face)] -> [(T, Z, Z_exp, rel. error)]."""
+def front_rows(frames, tmin=0.5, tmax=2.7):
+    """frames: [(t, fluid x measured from the wall face)] -> [(T, Z, Z_ref, rel. error)] for T in
+    [tmin, tmax], Z_ref the mean of the numerical references."""
     rows = []
     for t, xs in frames:
         T = t * math.sqrt(2.0 * DAM_G / DAM_L)
-        if T > tmax + 1e-9:
+        if T < tmin - 1e-9 or T > tmax + 1e-9:
             continue
-        Z = leading_edge(xs, DAM_DX) / DAM_L
-        Zexp = float(np.interp(T, KOSHIZUKA_OKA[:, 0], KOSHIZUKA_OKA[:, 1]))
-        rows.append((T, Z, Zexp, Z / Zexp - 1.0))
+        Z = dam_break_reference.front(xs, DAM_DX) / DAM_L
+        Zref = float(dam_break_reference.numerical(T))
+        rows.append((T, Z, Zref, Z / Zref - 1.0))
     return rows
 
 
@@ -300,7 +291,7 @@ def dam_break(args, out):
     rows.append(dict(code="PySPH " + pysph_version(), scene="dam_break", scheme="WCSPH (pysph.examples.dam_break_2d)",
                      particles=int(fl.get_number_of_particles()) + nwall,
                      fluid_particles=int(fl.get_number_of_particles()), steps=count, end_time=t_end, threads=th,
-                     error_measure="worst front error vs Koshizuka & Oka, T <= 2.5",
+                     error_measure="worst front error vs the numerical references, T in [0.5, 2.7]",
                      error=max(abs(r[3]) for r in fr) if fr else float("nan"), front=fr, **res))
     scene = os.path.join(ROOT, "configs", "bench", "pysph_dam_break.yaml")
     rd = os.path.join(out, "rheo_dam_break")
@@ -311,7 +302,7 @@ def dam_break(args, out):
     rows.append(dict(code="rheo", scene="dam_break", scheme="quintic, continuity + diffusion, Monaghan AV 0.1 "
                      "(configs/bench/pysph_dam_break.yaml)", particles=len(x),
                      fluid_particles=int(np.sum(d["phase"] == 0)), end_time=t_end, threads=th,
-                     error_measure="worst front error vs Koshizuka & Oka, T <= 2.5",
+                     error_measure="worst front error vs the numerical references, T in [0.5, 2.7]",
                      error=max(abs(r[3]) for r in fr) if fr else float("nan"), front=fr, **res))
     return rows
 
@@ -385,8 +376,8 @@ def notes(rows):
                                              r["scheme"]))
         if "front" in r and r["front"]:
             worst = max(r["front"], key=lambda f: abs(f[3]))
-            md.append("- %s, %s: worst front error %+.4f at T = %.3f (Z = %.3f, experiment %.3f), "
-                      "%d frames with T <= 2.5; %s." % (r["code"], r["scene"], worst[3], worst[0], worst[1],
+            md.append("- %s, %s: worst front error %+.4f at T = %.3f (Z = %.3f, numerical references %.3f), "
+                      "%d frames with T in [0.5, 2.7]; %s." % (r["code"], r["scene"], worst[3], worst[0], worst[1],
                                                         worst[2], len(r["front"]), r["scheme"]))
         if r.get("loop_wall_runs") and len(r["loop_wall_runs"]) > 1:
             md.append("- rheo %s: loop wall of its %d runs %s s, the median kept." % (
