@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets everything up (Debian packages, build) and runs the default test suite:
 # unit, command-line, ParaView, validation, stability (short form), fuzz (short form) and MPI
-# tests (about 18 minutes on 2 cores in the last runs, the builds included). The long forms of
+# tests (about 20 minutes on 2 cores in the last runs, the builds included). The long forms of
 # the validation (label validation_long) and stability (label stability_long), the PySPH
 # side-by-side check (label benchmark) and the long forms of the round-trip (label scenes_long),
 # kill -9 (label kill_long) and fuzzer (label fuzz_long, tests/fuzz/README.md) tests are left
