@@ -9,8 +9,11 @@
 #  - tank: 4 layers of fixed wall particles on the same lattice (PySPH's num_layers = 4), floor
 #    and two side walls 4.11 m high, inner faces at x = 0 and x = 3.99 m (1660 particles);
 #  - water: rho0 = 1000, Tait EoS gamma = 7 (tait_water), c0 = 10 sqrt(2 g 2) = 62.64 m/s,
-#    inviscid (PySPH's nu = 0), Monaghan artificial viscosity alpha = 0.1 on fluid and
-#    fluid-wall pairs, gravity 9.81.
+#    inviscid (PySPH's nu = 0), Monaghan artificial viscosity alpha = 0.1 on fluid pairs (PySPH
+#    also applies it to fluid-wall pairs; here that wall friction put the front 12 % behind the
+#    numerical references, against PySPH's 3.7 %, and without it the front is 2.7 % off: the
+#    error is measured against the references of tests/validation/data/dam_break_front.csv for
+#    T in [0.5, 2.7]), gravity 9.81.
 # End time 0.7 s (T = t sqrt(2 g / L) = 3.05, the end of the Koshizuka & Oka data), not PySPH's
 # tf = 2.5 s: PySPH 1.0b1's run of that (2 OpenMP threads, once here) lost its step after the
 # surge hit the right wall (adaptive dt from 1.8e-4 s to 1e-5 s at t = 0.8-1.0 s) and died with
@@ -18,9 +21,9 @@
 # 28387 steps).
 # Kernel: rheo's quintic spline with support 3 dx (PySPH: WendlandQuintic C2, support
 # 2h = 2.6 dx). Adaptive step, CFL 0.4 on hh = dx (PySPH: adaptive, CFL 0.3 on h = 1.3 dx,
-# 0.39 on dx). Worst front error against Koshizuka & Oka to T = 2.5 (1 thread; postprocess/
-# pysph_compare.py's measure): CFL 0.2 5.05 % (7838 steps to 0.7 s), 0.3 5.02 % (5190), 0.4
-# 5.02 % (3893), 0.5 5.02 % (3500, the force bound active part of the time). With the split
+# 0.39 on dx). Measured earlier with the wall friction and against the experiment, to T = 2.5
+# (1 thread): CFL 0.2 5.05 % (7838 steps to 0.7 s), 0.3 5.02 % (5190), 0.4 5.02 % (3893), 0.5
+# 5.02 % (3500, the force bound active part of the time): the step does not matter. With the split
 # density update of MODEL.md section 10 (continuity.update: split) CFL 0.3 gives 25.6 %, and
 # before the leapfrog update the quintic was unstable from CFL 0.25 (kinetic energy against
 # PySPH's, t <= 0.15 s).
@@ -64,7 +67,7 @@ bodies:
 effects:
   continuity: {}
   pressure: {cfl: 0.4}
-  artificial_viscosity: {coefficient: 0.1, reconstruct: false, walls: true}
+  artificial_viscosity: {coefficient: 0.1, reconstruct: false}
   walls: {}
   gravity: {acceleration: [0, -9.81]}
 time:
