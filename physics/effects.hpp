@@ -55,7 +55,7 @@ class RKCorrection final : public Effect {
 // particle's L for a fluid-solid pair: symmetric in i and j, so the pair forces stay equal and
 // opposite, and a linear pressure field is differentiated exactly where the supports are full
 // (the plain sum leaks a vertical hydrostatic gradient into a horizontal force on a sheared
-// lattice; see docs/validation.md, film flow).
+// lattice: configs/README.md, "Corrected pressure gradient", and configs/film_flow.yaml).
 class Pressure final : public Effect {
  public:
   Pressure(std::vector<Material> materials, double cfl, bool corrected)

@@ -321,6 +321,8 @@ void FluidForces::force(State& st) {
         const double* __restrict Rho = av ? p.rho.data() : nullptr;
         const double* __restrict Eta = viscous ? p.eta.data() : nullptr;
         const Mat* __restrict Gv = recon ? p.grad_v.data() : nullptr;
+        // The bulk's neighbours are all fluid: pressure_correction's mean of the two L.
+        const MatD<D> L_i = corrected ? MatD<D>(corner<D>(p.L[i])) : MatD<D>::Zero();
         const double* __restrict Vol = vol.data();
         const std::uint32_t* __restrict Jq = st.neighbors.js(i);
         const bool stored = plain_i && st.neighbors.has_pair_values();
@@ -340,7 +342,7 @@ void FluidForces::force(State& st) {
             }
             const double cp = Vi * Vj * Psum;
             if (corrected) {
-              const V gc = 0.5 * (corner<D>(p.L[i]) + corner<D>(p.L[j])) * g;
+              const V gc = 0.5 * (L_i + corner<D>(p.L[j])) * g;
               for (int a = 0; a < D; ++a) F[a] -= cp * gc[a];
             } else {
               for (int a = 0; a < D; ++a) F[a] -= cp * g[a];
