@@ -543,23 +543,28 @@ def split_sections(text):
 
 def merged(old, new, command, machine):
     """The old file with the sections of the new one put in place (same heading) or added before
-    the stages section; each one carried over says which run measured it."""
+    the stages section; each one carried over says which run measured it. A new section with no
+    body of its own heads the ones after it (the PySPH section's generated report): the note goes
+    under it once, not again under the report's own heading."""
     head, old_sections = split_sections(old)
     _, new_sections = split_sections(new)
-    fresh = dict(new_sections)
     note = ("\n(This section: `%s`, %s, commit %s; the rest of the file comes from the run named at the top.)\n"
             % (command, machine.get("date"), machine.get("commit")))
+    noted, after_heading = {}, False
+    for title, body in new_sections:
+        noted[title] = body.rstrip("\n") + "\n" + ("" if after_heading else note) + "\n"
+        after_heading = not body.strip()
     out, placed = [], set()
     for title, body in old_sections:
-        if title in fresh and title not in placed:
-            out.append((title, fresh[title].rstrip("\n") + "\n" + note + "\n"))
+        if title in noted and title not in placed:
+            out.append((title, noted[title]))
             placed.add(title)
-        elif title not in fresh:
+        elif title not in noted:
             out.append((title, body))
     at = next((k for k, (title, _) in enumerate(out) if title.startswith("## Stages")), len(out))
-    for title, body in new_sections:
+    for title, _ in new_sections:
         if title not in placed:
-            out.insert(at, (title, body.rstrip("\n") + "\n" + note + "\n"))
+            out.insert(at, (title, noted[title]))
             at += 1
     return head + "".join(title + body for title, body in out)
 
