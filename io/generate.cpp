@@ -107,6 +107,8 @@ Generated generate_particles(const Scene& sc) {
 
     std::optional<Expression> temperature_field;
     if (!b.temperature_expression.empty()) temperature_field = Expression::parse(b.temperature_expression);
+    std::optional<Expression> pressure_field;
+    if (!b.pressure_expression.empty()) pressure_field = Expression::parse(b.pressure_expression);
     std::vector<Expression> expr;
     for (const auto& e : b.velocity.expression) expr.push_back(Expression::parse(e));
     const Vec L = sc.domain.length();
@@ -146,6 +148,12 @@ Generated generate_particles(const Scene& sc) {
         const double depth = top - x.dot(up);
         rho = mat.eos.density(mat.eos.background + mat.rho0 * g_norm * depth);
         if (b.mass <= 0.0) m = rho * b.lattice.cell_volume(sc.dim);
+      } else if (pressure_field || b.pressure != 0.0) {
+        // A given pressure field (an exact solution's, so that it starts without the acoustic
+        // waves of a uniform density): the same inverse law and mass rule.
+        const double P = pressure_field ? (*pressure_field)(x[0], x[1], x[2]) : b.pressure;
+        rho = mat.eos.density(mat.eos.background + P);
+        if (b.mass <= 0.0) m = rho * b.lattice.cell_volume(sc.dim);
       }
       const double temp = temperature_field ? (*temperature_field)(x[0], x[1], x[2]) : b.temperature;
       // The reader checked the lattice points; jitter moves them, so the values are checked again.
@@ -154,6 +162,8 @@ Generated generate_particles(const Scene& sc) {
         if (!std::isfinite(v[a]))
           throw_not_finite(fmt::format("bodies[{}].velocity.expression[{}]", body, a),
                            b.velocity.expression[static_cast<std::size_t>(a)], v[a], x, sc.dim);
+      if (pressure_field && !std::isfinite(rho))
+        throw_not_finite(fmt::format("bodies[{}].pressure.expression", body), b.pressure_expression, rho, x, sc.dim);
       if (temperature_field && !std::isfinite(temp))
         throw_not_finite(fmt::format("bodies[{}].temperature.expression", body), b.temperature_expression, temp, x,
                          sc.dim);

@@ -648,7 +648,19 @@ void read_effects(MapReader& top, Scene& sc, SceneFacts& facts, std::map<std::st
 struct FieldExpression {
   std::string text, path;
   YAML::Mark mark;
+  bool pressure = false;  // an initial pressure: its density under the body's material must be > 0
 };
+
+// The density a body's initial pressure P (above the background) gives, and whether the
+// material can hold it (finite and positive: a linear law goes negative below -rho0 c^2).
+double density_of_pressure(const Material& m, double P, std::string& why) {
+  const double rho = m.eos.density(m.eos.background + P);
+  if (!(std::isfinite(rho) && rho > 0.0))
+    why = fmt::format("pressure {} gives density {} under the material's equation of state: expected a pressure "
+                      "that leaves the density positive",
+                      P, rho);
+  return rho;
+}
 
 void check_body_points(const Scene& sc, const std::vector<bool>& ok, const std::vector<YAML::Mark>& shape_at,
                        const std::vector<std::vector<FieldExpression>>& fields, ErrorList& errors) {
@@ -668,6 +680,14 @@ void check_body_points(const Scene& sc, const std::vector<bool>& ok, const std::
       const Expression e = Expression::parse(f.text);
       for (const Vec& x : pts[k]) {
         const double v = e(x[0], x[1], x[2]);
+        std::string why;
+        if (std::isfinite(v) && f.pressure)
+          (void)density_of_pressure(sc.materials[static_cast<std::size_t>(sc.bodies[k].material)], v, why);
+        if (!why.empty()) {
+          errors.add(f.mark, f.path,
+                     fmt::format("'{}' at the particle at ({}): {}", f.text, fmt::join(x.data(), x.data() + sc.dim, ", "), why));
+          break;
+        }
         if (std::isfinite(v)) continue;
         errors.add(f.mark, f.path,
                    fmt::format("'{}' is {} at the particle at ({}): expected a finite value at every particle",
@@ -941,7 +961,7 @@ class SceneReader {
     read_body_geometry(r, path, b, bo, tally);
     b.allow_overlap = r.boolean("allow_overlap", false);
     tally.body_fields.emplace_back();
-    read_body_initial_state(r, path, b, bo, tally.body_fields.back());
+    read_body_initial_state(r, path, b, tally.body_fields.back());
     r.require(!(b.hydrostatic && !facts.has("gravity") && !facts.has("body_force")), "hydrostatic",
               "needs effect 'gravity' (or 'body_force') for the pressure profile");
     r.require(!(b.motion == Motion::fixed && b.velocity.kind == VelocitySpec::Kind::constant &&
@@ -1013,9 +1033,34 @@ class SceneReader {
     tally.body_shape_at.push_back(r.mark("shape"));
   }
 
-  // Velocity, mass, hydrostatic profile and (with thermal effects) temperature; each field
+  // A per-particle initial value: a number, or a map {expression: "..."} in x, y, z (parsed
+  // here, and queued in `fields` to be checked finite at every particle).
+  void read_scalar_field(MapReader& r, const char* key, double& value, std::string& expression,
+                         std::vector<FieldExpression>& fields) {
+    if (!r.raw(key).IsMap()) {
+      value = r.number(key, value);
+      return;
+    }
+    r.touch(key);
+    YAML::Node out(YAML::NodeType::Map);
+    MapReader t(errors, r.raw(key), r.path(key), out, dim);
+    const auto expr = t.text("expression");
+    if (expr) {
+      try {
+        (void)Expression::parse(*expr);
+        expression = *expr;
+        fields.push_back({*expr, t.path("expression"), t.mark("expression")});
+      } catch (const std::exception& ex) {
+        t.require(false, "expression", "cannot parse '" + excerpt(*expr) + "': " + ex.what());
+      }
+    }
+    t.finish();
+    r.out()[key] = out;
+  }
+
+  // Velocity, mass, hydrostatic profile or pressure and (with thermal effects) temperature; each field
   // given as an expression goes to `fields`, to be checked finite at every particle.
-  void read_body_initial_state(MapReader& r, const std::string& path, BodySpec& b, YAML::Node& bo,
+  void read_body_initial_state(MapReader& r, const std::string& path, BodySpec& b,
                                std::vector<FieldExpression>& fields) {
     b.velocity = read_velocity(r, dim);
     if (b.velocity.kind == VelocitySpec::Kind::expression) {
@@ -1036,26 +1081,19 @@ class SceneReader {
       r.require(b.mass > 0.0, "mass", "expected > 0, got " + num(b.mass));
     }
     b.hydrostatic = r.boolean("hydrostatic", false);
-    if (!thermal) return;
-    if (r.raw("temperature").IsMap()) {
-      r.touch("temperature");
-      YAML::Node to(YAML::NodeType::Map);
-      MapReader t(errors, r.raw("temperature"), r.path("temperature"), to, dim);
-      const auto expr = t.text("expression");
-      if (expr) {
-        try {
-          (void)Expression::parse(*expr);
-          b.temperature_expression = *expr;
-          fields.push_back({*expr, t.path("expression"), t.mark("expression")});
-        } catch (const std::exception& ex) {
-          t.require(false, "expression", "cannot parse '" + excerpt(*expr) + "': " + ex.what());
-        }
-      }
-      t.finish();
-      bo["temperature"] = to;
+    read_scalar_field(r, "pressure", b.pressure, b.pressure_expression, fields);
+    if (b.pressure_expression.empty()) {
+      std::string why;
+      if (b.pressure != 0.0 && !sc.materials.empty())
+        (void)density_of_pressure(sc.materials[static_cast<std::size_t>(b.material)], b.pressure, why);
+      r.require(why.empty(), "pressure", why);
     } else {
-      b.temperature = r.number("temperature", 0.0);
+      fields.back().pressure = true;
     }
+    r.require(!(b.hydrostatic && r.has("pressure")), "pressure",
+              "a body takes either 'pressure' or 'hydrostatic: true', not both");
+    if (!thermal) return;
+    read_scalar_field(r, "temperature", b.temperature, b.temperature_expression, fields);
     b.hold_temperature = r.boolean("hold_temperature", false);
   }
 

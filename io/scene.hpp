@@ -54,6 +54,8 @@ struct BodySpec {
   VelocitySpec velocity;
   double mass = -1.0;          // < 0: rest density x lattice cell volume
   bool hydrostatic = false;    // initial density from the hydrostatic pressure under gravity
+  double pressure = 0.0;       // initial pressure above the background (density from the EOS), or
+  std::string pressure_expression;  // a field in x, y, z
   double temperature = 0.0;    // initial temperature (thermal effects), or
   std::string temperature_expression;  // a field in x, y, z
   bool hold_temperature = false;  // a fixed-temperature boundary

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Accuracy-cost study: what accuracy costs in time (issue 5).
+"""Accuracy-cost study: what accuracy costs in time.
 
-For each problem in PROBLEMS (the Taylor-Green vortex, Poiseuille flow, the one-phase Stefan
+For each problem in PROBLEMS (the Taylor-Green vortex, a 3D Beltrami flow, Poiseuille flow, the one-phase Stefan
 problem, a slab heated through its faces, the water dam break, gallium melting, the oscillating
 drop, the oxidised drop) it runs a ladder of resolutions x kernels (quintic, wendland_c4, rk0, rk1, rk2, or the
 problem's own list) at the
@@ -131,30 +131,95 @@ def finish_scene(sc, kernel, opts, s, t_end, thermo_every):
     apply_options(sc, opts, 0.05 * s)
 
 
+def velocity_errors(out, exact):
+    """(L1, L2) error of the velocity at the last frame against exact(t, x) (an n x dim array), in
+    % of the exact field's norms: 100 sum|u - u_e| / sum|u_e| and 100 sqrt(sum|u - u_e|^2 / sum|u_e|^2),
+    over the particles at their positions at that time."""
+    t, x, d = frames(out)[-1]
+    ue = exact(t, x)
+    e = np.linalg.norm(d["velocity"][:, :ue.shape[1]] - ue, axis=1)
+    n = np.linalg.norm(ue, axis=1)
+    return 100.0 * e.sum() / n.sum(), 100.0 * math.sqrt((e ** 2).sum() / (n ** 2).sum())
+
+
 class TaylorGreen:
-    name, label = "taylor_green", "Taylor-Green vortex, 40 x 40 box"
-    resolutions = [20, 30, 40]  # particles across
-    metric = "decay-rate error vs 4 nu k^2 (%)"
-    options = ["summation", "no_shifting", "adaptive"]
-    target = 2.0  # %, issue 5 at 40 x 40
+    """configs/taylor_green.yaml (periodic 40 x 40, U = 0.05, nu = 0.05, c = 1) at n particles across,
+    started from the exact pressure p = -rho0 U^2/4 (cos 2kx + cos 2ky) (the body's `pressure`) so
+    that no acoustic wave from a uniform start pollutes the error; the error is that of the velocity
+    field at t = 200 against u = u0(x) exp(-2 nu k^2 t), k = 2 pi / 40 (it has decayed to 0.61 u0).
+    The support radius stays 3 spacings; dt = 0.1 spacing (the Mach number, 0.05, is fixed)."""
+    name, label = "taylor_green", "Taylor-Green vortex, 40 x 40 box, velocity at t = 200"
+    resolutions = [20, 30, 40, 60, 80]  # particles across
+    metric = "L1 velocity error at t = 200 (%)"
+    options = ["summation", "no_shifting", "adaptive", "uniform_start"]
+    target = 1.0  # %
+    L, U, nu = 40.0, 0.05, 0.05
 
     def scene(self, n, kernel, opts):
         sc = load("taylor_green.yaml")
-        s = 40.0 / n
+        s = self.L / n
         b = sc["bodies"][0]
         b["lattice"]["spacing"] = s
         b["lattice"]["jitter"] = 0.1 * s
-        b["mass"] = s * s
+        b.pop("mass", None)  # rho x cell volume, the density following the pressure
+        if "uniform_start" not in opts:
+            b["pressure"] = {"expression": "-%g^2/4*(cos(4*pi*x/%g)+cos(4*pi*y/%g))" % (self.U, self.L, self.L)}
         finish_scene(sc, kernel, opts, s, 200.0, 10)
         return sc
 
+    def exact(self, t, x):
+        k = 2 * math.pi / self.L
+        f = self.U * math.exp(-2 * self.nu * k * k * t)
+        return np.stack([-f * np.sin(k * x[:, 1]) * np.cos(k * x[:, 0]), f * np.sin(k * x[:, 0]) * np.cos(k * x[:, 1])], 1)
+
     def error(self, out, n):
-        th = thermo(out)
-        t, ke = th["time"], th["kinetic_energy"]
-        keep = ke > ke[0] * math.exp(-3.0)
-        slope = np.polyfit(t[keep], np.log(ke[keep]), 1)[0]
-        exact = 4 * 0.05 * (2 * math.pi / 40.0) ** 2
-        return 100.0 * abs(-slope / exact - 1.0)
+        l1, l2 = velocity_errors(out, self.exact)
+        return l1, {"error_l2": l2}
+
+
+class Beltrami3D:
+    """A 3D exact solution: the Arnold-Beltrami-Childress flow with A = B = C = U in a periodic cube
+    of side 40, u = U (sin kz + cos ky, sin kx + cos kz, sin ky + cos kx), k = 2 pi / 40. It is a
+    Beltrami field (curl u = k u), so u x curl u = 0 and the Navier-Stokes equations reduce to
+    u = u0 exp(-nu k^2 t) with p = -rho |u|^2 / 2 (Ethier & Steinman 1994 give the family); it
+    starts from that pressure. The fluid of configs/taylor_green.yaml (nu = 0.05, c = 1), U = 0.02
+    (top speed 0.057, Mach as the 2D vortex), the error of the velocity field at t = 200 (decayed to
+    0.78 u0); support 3 spacings, dt = 0.1 spacing."""
+    name, label = "beltrami_3d", "3D Beltrami (ABC) flow, 40^3 periodic cube, velocity at t = 200"
+    resolutions = [10, 14, 20, 28]  # particles across
+    kernels = ["quintic", "rk1"]
+    metric = "L1 velocity error at t = 200 (%)"
+    options = []
+    target = 1.0  # %
+    config = "taylor_green.yaml"
+    L, U, nu = 40.0, 0.02, 0.05
+
+    def scene(self, n, kernel, opts):
+        sc = load("taylor_green.yaml")
+        s, L = self.L / n, self.L
+        sc["dimension"] = 3
+        sc["domain"] = {"lo": [0, 0, 0], "hi": [L, L, L], "boundary": ["periodic"] * 3}
+        b = sc["bodies"][0]
+        b["shape"] = {"type": "box", "lo": [0, 0, 0], "hi": [L, L, L]}
+        b["lattice"].update({"type": "cubic", "spacing": s, "jitter": 0.1 * s})
+        b.pop("mass", None)
+        k = "(2*pi/%g)" % L
+        b["velocity"] = {"expression": ["%g*(sin(%s*z)+cos(%s*y))" % (self.U, k, k), "%g*(sin(%s*x)+cos(%s*z))" % (self.U, k, k),
+                                        "%g*(sin(%s*y)+cos(%s*x))" % (self.U, k, k)]}
+        b["pressure"] = {"expression": "-%g*(3+2*(sin(%s*z)*cos(%s*y)+sin(%s*x)*cos(%s*z)+sin(%s*y)*cos(%s*x)))/2" % (
+            self.U ** 2, k, k, k, k, k, k)}
+        finish_scene(sc, kernel, opts, s, 200.0, 10)
+        return sc
+
+    def exact(self, t, x):
+        k = 2 * math.pi / self.L
+        f = self.U * math.exp(-self.nu * k * k * t)
+        X, Y, Z = x[:, 0], x[:, 1], x[:, 2]
+        return f * np.stack([np.sin(k * Z) + np.cos(k * Y), np.sin(k * X) + np.cos(k * Z), np.sin(k * Y) + np.cos(k * X)], 1)
+
+    def error(self, out, n):
+        l1, l2 = velocity_errors(out, self.exact)
+        return l1, {"error_l2": l2}
 
 
 def poiseuille_u(y, t, F=1e-4, nu=0.1, L=15.0):
@@ -506,7 +571,7 @@ class FilmFlow:
 
 
 SPACING_LADDERS = ("stefan", "surface_flux")  # ladders given as spacings, reported as 1 / spacing
-PROBLEMS = [TaylorGreen(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium(), OscillatingDrop(), OxidisedDrop(),
+PROBLEMS = [TaylorGreen(), Beltrami3D(), Poiseuille(), Stefan(), SurfaceFlux(), DamBreak(), Gallium(), OscillatingDrop(), OxidisedDrop(),
             FilmFlow()]
 
 
@@ -528,10 +593,12 @@ def study(args):
             out = os.path.join(args.out, prob.name, tag)
             sc = prob.scene(n, kernel, opts)
             code, wall, rate, rss = run_case(args.rheo, sc, out, args.threads)
-            err = float("nan")
+            err, extra = float("nan"), {}
             if code == 0:
                 try:
                     err = prob.error(out, n)
+                    if isinstance(err, tuple):
+                        err, extra = err
                 except Exception as e:  # a run that finished but cannot be measured
                     print("  could not measure %s: %s" % (tag, e))
             resolution = (1.0 / n) if prob.name in SPACING_LADDERS else n
@@ -539,7 +606,8 @@ def study(args):
             particles = int(th["particles"][0]) if th is not None else 0
             steps = int(th["step"][-1]) if th is not None else 0
             row = dict(problem=prob.name, resolution=resolution, kernel=kernel, options="+".join(opts) or "scene",
-                       exit_code=code, error=err, wall_s=wall, mps=rate, peak_mb=rss, particles=particles, steps=steps)
+                       exit_code=code, error=err, error_l2=extra.get("error_l2", float("nan")), wall_s=wall, mps=rate,
+                       peak_mb=rss, particles=particles, steps=steps)
             rows.append(row)
             print("%-48s exit %d  error %8.3f  wall %7.1f s  %.3f Mps/s  %.0f MB" % (tag, code, err, wall, rate, rss),
                   flush=True)
@@ -551,7 +619,7 @@ def study(args):
         rows = kept + rows
         rows.sort(key=lambda r: [p.name for p in PROBLEMS].index(r["problem"]))
     with open(csv_path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w = csv.DictWriter(f, fieldnames=list(rows[-1]), restval="nan")
         w.writeheader()
         w.writerows(rows)
     return csv_path
@@ -615,6 +683,7 @@ def read_rows(path):
     for r in rows:
         for k in ("resolution", "error", "wall_s", "mps", "peak_mb"):
             r[k] = float(r[k])
+        r["error_l2"] = float(r.get("error_l2") or "nan")
         for k in ("exit_code", "particles", "steps"):
             r[k] = int(r[k])
     return rows
@@ -631,12 +700,21 @@ def pareto(points):
     return front
 
 
-def order(rows):
-    """Observed convergence order: slope of log error against log resolution (least squares)."""
-    ok = [r for r in rows if r["exit_code"] == 0 and r["error"] > 0 and math.isfinite(r["error"])]
-    if len(ok) < 2:
-        return float("nan")
-    return -np.polyfit(np.log([r["resolution"] for r in ok]), np.log([r["error"] for r in ok]), 1)[0]
+def order(rows, key="error"):
+    """Observed convergence order: minus the least-squares slope of ln error against ln resolution,
+    with the fit's residual (root mean square of the ln-error residuals; 0.1 means the points lie
+    about 10 % off the fitted power law) and the number of points; nan with fewer than three."""
+    ok = [r for r in rows if r["exit_code"] == 0 and r[key] > 0 and math.isfinite(r[key])]
+    if len(ok) < 3:
+        return float("nan"), float("nan"), len(ok)
+    x, y = np.log([r["resolution"] for r in ok]), np.log([r[key] for r in ok])
+    slope, icpt = np.polyfit(x, y, 1)
+    return -slope, float(np.sqrt(np.mean((y - (slope * x + icpt)) ** 2))), len(ok)
+
+
+def order_text(o):
+    p, res, n = o
+    return "%.2f (residual %.2f, %d points)" % (p, res, n) if math.isfinite(p) else "not fitted (%d points)" % n
 
 
 def report(args, csv_path, costs, builds=None):
@@ -662,12 +740,16 @@ def report(args, csv_path, costs, builds=None):
         if not pr:
             continue
         md.append("## %s\n" % prob.label)
-        md.append("Error: %s. Target of issue 5: %s.\n" % (
+        md.append("Error: %s. Target: %s.\n" % (
             prob.metric, "half the run's spacing" if prob.name == "stefan" else "%g" % prob.target))
-        md.append("| resolution | kernel | options | error | wall s | M particle-steps/s | peak MB | particles | steps |")
-        md.append("|---|---|---|---|---|---|---|---|---|")
+        l2 = any(math.isfinite(r["error_l2"]) for r in pr)
+        md.append("| resolution | kernel | options | error |%s wall s | M particle-steps/s | peak MB | particles | steps |" % (
+            " L2 error |" if l2 else ""))
+        md.append("|---|---|---|---|" + ("---|" if l2 else "") + "---|---|---|---|---|")
         for r in pr:
             err = "failed (exit %d)" % r["exit_code"] if r["exit_code"] else "%.3g" % r["error"]
+            if l2:
+                err += " | " + ("%.3g" % r["error_l2"] if not r["exit_code"] else "")
             md.append("| %g | %s | %s | %s | %.1f | %.3f | %.0f | %d | %d |" % (
                 r["resolution"], r["kernel"], r["options"], err, r["wall_s"], r["mps"], r["peak_mb"], r["particles"],
                 r["steps"]))
@@ -675,8 +757,13 @@ def report(args, csv_path, costs, builds=None):
         ladder = [r for r in pr if r["options"] == "scene"]
         kernels = sorted(set(r["kernel"] for r in ladder), key=KERNELS.index)
         orders = {k: order([r for r in ladder if r["kernel"] == k]) for k in kernels}
-        md.append("Observed convergence order (least-squares slope of log error vs log resolution): " +
-                  ", ".join("%s %.2f" % (k, orders[k]) for k in kernels) + ".\n")
+        md.append("Observed convergence order (minus the least-squares slope of ln error against ln resolution, over "
+                  "the ladder's %d resolutions; the residual is the root mean square of the fit's ln-error residuals): " %
+                  len(set(r["resolution"] for r in ladder)) + "; ".join(
+                      "%s %s" % (k, order_text(orders[k])) for k in kernels) + ".\n")
+        if l2:
+            o2 = {k: order([r for r in ladder if r["kernel"] == k], "error_l2") for k in kernels}
+            md.append("The same for the L2 error: " + "; ".join("%s %s" % (k, order_text(o2[k])) for k in kernels) + ".\n")
         finest = max(r["resolution"] for r in ladder)
         base = [r["mps"] for r in ladder if r["resolution"] == finest and r["kernel"] == "quintic"]
         if base and len(kernels) > 2:
@@ -699,7 +786,8 @@ def report(args, csv_path, costs, builds=None):
             md.append("No run of this ladder reaches the target.\n")
         # plots
         fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-        markers = {"scene": "o", "summation": "s", "no_shifting": "^", "shifting": "v", "adaptive": "D", "fixed_dt": "x"}
+        markers = {"scene": "o", "summation": "s", "no_shifting": "^", "shifting": "v", "adaptive": "D", "fixed_dt": "x",
+                   "uniform_start": "*", "plain_gradient": "P"}
         for k in kernels:
             kr = [r for r in good if r["kernel"] == k]
             for opt in sorted(set(r["options"] for r in kr)):
@@ -710,7 +798,7 @@ def report(args, csv_path, costs, builds=None):
                          key=lambda r: r["resolution"])
             if lad:
                 ax[1].plot([r["resolution"] for r in lad], [r["error"] for r in lad], "o-",
-                           label="%s (order %.2f)" % (k, orders[k]))
+                           label="%s (order %.2f)" % (k, orders[k][0]))
         fr = sorted(front, key=lambda r: r["wall_s"])
         ax[0].plot([r["wall_s"] for r in fr], [r["error"] for r in fr], "k--", lw=1, label="Pareto front")
         ax[0].axhline(prob.target, color="grey", lw=0.8, ls=":")
@@ -788,7 +876,7 @@ def main():
     ap.add_argument("--docs-dir", default=os.path.join(ROOT, "docs"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="two resolutions per ladder (a smoke test)")
-    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green poiseuille stefan surface_flux dam_break gallium drop_oscillation oxidised_drop film_flow)")
+    ap.add_argument("--only", nargs="*", help="problems to run (taylor_green beltrami_3d poiseuille stefan surface_flux dam_break gallium drop_oscillation oxidised_drop film_flow)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from OUT/study.csv")
     ap.add_argument("--keep", action="store_true", help="keep the runs' frames")
     args = ap.parse_args()

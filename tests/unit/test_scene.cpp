@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "io/generate.hpp"
 #include "io/scene.hpp"
 #include "tests/test_util.hpp"
 
@@ -36,6 +37,33 @@ TEST(Scene, MinimalSceneReadsWithDefaults) {
   EXPECT_EQ(sc.resolved["materials"]["water"]["eos"]["type"].as<std::string>(), "linear");
   EXPECT_EQ(sc.resolved["effects"]["pressure"]["cfl"].as<double>(), 0.25);
   EXPECT_EQ(sc.resolved["output"]["thermo_every"].as<int>(), 10);
+}
+
+// bodies[k].pressure: the initial density is the material's inverse law at background + P(x),
+// the mass rho x cell volume (unless given), a number applies everywhere; with the Tait law and
+// a background pressure as well, so neither the law nor the gauge is assumed linear or zero.
+TEST(Scene, InitialPressureSetsTheDensityThroughTheEquationOfState) {
+  const std::string tait = replace(kMinimal, "    viscosity: 0.1", "    viscosity: 0.1\n    eos: {type: tait_general, gamma: 7, background_pressure: 0.2}");
+  const Scene sc = load_scene_text(tait, "scene.yaml", {"bodies.0.pressure={expression: \"0.001*x - 0.002*y\"}"});
+  const Generated g = generate_particles(sc);
+  ASSERT_EQ(g.particles.n_local, 100u);
+  const EquationOfState& eos = sc.materials[0].eos;
+  for (std::size_t i = 0; i < g.particles.n_local; ++i) {
+    const Vec& x = g.particles.x[i];
+    const double rho = eos.density(0.2 + 0.001 * x[0] - 0.002 * x[1]);
+    EXPECT_NEAR(g.density[i], rho, 1e-14) << "particle at " << x.transpose();
+    EXPECT_NEAR(g.particles.m[i], rho * 1.0, 1e-14);
+    EXPECT_NEAR(eos.pressure(g.density[i]), 0.2 + 0.001 * x[0] - 0.002 * x[1], 1e-12);
+  }
+  EXPECT_NE(g.density[0], g.density[99]);  // the field is applied, not a constant
+  const Generated c = generate_particles(load_scene_text(tait, "scene.yaml", {"bodies.0.pressure=0.05", "bodies.0.mass=2"}));
+  for (std::size_t i = 0; i < c.particles.n_local; ++i) {
+    EXPECT_NEAR(c.density[i], eos.density(0.25), 1e-14);
+    EXPECT_EQ(c.particles.m[i], 2.0);
+  }
+  EXPECT_NE(c.density[0], 1.0);
+  // Without the key: the rest density.
+  EXPECT_EQ(generate_particles(load_scene_text(tait, "scene.yaml")).density[0], 1.0);
 }
 
 TEST(Scene, OverridesApplyAndShowInResolvedScene) {
