@@ -50,12 +50,13 @@ except ImportError as e:  # pragma: no cover
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
-# Per-core figures of the reference implementation (LAMMPS RHEO example logs, one MPI process),
-# as stated in issue 6, and the scene of configs/ that matches each.
+# Per-core figures of the reference implementation (LAMMPS RHEO example logs, one MPI process; each
+# is the rate of a whole run), and the scene of configs/ that matches each, run for all its steps
+# as shipped (the ice cubes' melting second half is slower than its start).
 REFERENCE = [
-    ("dam_break", "dam break", 1.0, 2000),
-    ("taylor_green", "Taylor-Green, RK1", 0.26, 1000),
-    ("ice_cubes", "ice cubes (heat, phase change, bonds)", 0.29, 2000),
+    ("dam_break", "dam break", 1.0, 30000),
+    ("taylor_green", "Taylor-Green, RK1", 0.26, 10000),
+    ("ice_cubes", "ice cubes (heat, phase change, bonds)", 0.29, 30000),
 ]
 
 
@@ -206,7 +207,7 @@ def section_reference(args, result):
     base = {name: [] for name, *_ in REFERENCE}
     for r in range(reps):  # alternating scenes, so slow phases of the machine hit all of them
         for name, _, _, steps in REFERENCE:
-            steps = steps // 10 if args.quick else steps
+            steps = steps // 100 if args.quick else steps
             res = run(args.rheo, quiet_output(load(name), steps), os.path.join(args.out, "reference", name), 1)
             runs[name].append(res)
             if args.baseline:
@@ -427,8 +428,9 @@ def report(result, path, merge=False):
           "alternating runs.\n"]
     if "reference" in result:
         md.append("## Per core, against the reference implementation\n")
-        md.append("One thread, %d alternating runs each, median. Reference: the per-core figures of the LAMMPS RHEO "
-                  "example logs (one process) as given in issue 6. Target: 3 x.\n" % len(result["reference"][0]["runs"]))
+        md.append("One thread, the whole run of each scene as shipped (its time loop, frames off), %d alternating runs "
+                  "each, median. Reference: the per-core figures of the LAMMPS RHEO example logs (one process, whole "
+                  "runs). Target: 3 x.\n" % len(result["reference"][0]["runs"]))
         md.append("| scene (configs/) | particles | neighbours per particle | steps | M particle-steps/s (runs) | median | reference | ratio |")
         md.append("|---|---|---|---|---|---|---|---|")
         for r in result["reference"]:

@@ -3,7 +3,8 @@
 // computation and an SPH solution after Violeau (2012), tests/validation/data/dam_break_front.csv
 // (they agree within 1-2 % up to T = 2.9). The experiment in the same file lags every numerical
 // solution by 10-19 % (gate removal, bed friction, 3D effects): it is printed, not asserted.
-// L/40 (the scene) and L/20 in the default suite, L/80 in the long form.
+// L/40 (the scene) and L/20 in the default suite; L/20, L/40 and L/80 with their convergence in the
+// long form.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -51,7 +52,16 @@ struct FrontFigures {
   double worst = 0.0, worst_T = 0.0;     // largest |Z / Z_ref - 1| and its T, T in [0.5, 2.7]
   double experiment_lag_max = 0.0;       // largest Z / Z_experiment - 1 over the same samples
   int samples = 0;
+  std::vector<double> Z, ref;            // the front and the references' mean at each sample
 };
+
+// The largest |Z_a / Z_b - 1| over the samples the two runs share (the same T grid), in the
+// references' units: how far one resolution's front lies from the other's.
+double largest_difference(const FrontFigures& a, const FrontFigures& b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < std::min(a.Z.size(), b.Z.size()); ++k) d = std::max(d, std::abs(a.Z[k] - b.Z[k]) / a.ref[k]);
+  return d;
+}
 
 // The scene at n particles across the column width L (spacing L / n; the tank's walls three
 // spacings thick), its front sampled every 0.05 in T from 0.5 to 2.7: the leading fluid particle
@@ -100,6 +110,8 @@ FrontFigures dam_break_front(int n) {
                 T, Z, ref, 100 * err, 100 * lag);
     if (std::abs(err) > f.worst) f.worst = std::abs(err), f.worst_T = T;
     f.experiment_lag_max = std::max(f.experiment_lag_max, lag);
+    f.Z.push_back(Z);
+    f.ref.push_back(ref);
     ++f.samples;
   });
   std::printf("dam break L/%d: worst front error %.2f %% at T = %.2f (%d samples); ahead of the experiment by up to "
@@ -118,11 +130,20 @@ TEST(Validation, DamBreakFrontFollowsTheNumericalReferences) {
   }
 }
 #else
-// Measured: worst 2.53 % (T = 0.6), 37 s on 2 threads.
+// The ladder L/20, L/40, L/80: each within 3 % of the references, and converging: the L/80 front
+// lies closer to the L/40 one than that to the L/20 one (the fronts' largest differences over
+// T in [0.5, 2.7]). Measured: worst 2.79 / 1.55 / 2.53 % (L/80 at T = 0.6, where it leads);
+// largest front differences L/20-L/40 2.97 %, L/40-L/80 1.82 % (order 0.71); 73 s on 2 threads.
 TEST(Validation, DamBreakFrontFollowsTheNumericalReferencesAtL80) {
-  const FrontFigures f = dam_break_front(80);
-  EXPECT_EQ(f.samples, 45);
-  EXPECT_LT(f.worst, 0.03);
+  const FrontFigures f20 = dam_break_front(20), f40 = dam_break_front(40), f80 = dam_break_front(80);
+  for (const FrontFigures* f : {&f20, &f40, &f80}) {
+    EXPECT_EQ(f->samples, 45);
+    EXPECT_LT(f->worst, 0.03);
+  }
+  const double d1 = largest_difference(f40, f20), d2 = largest_difference(f80, f40);
+  std::printf("dam break ladder: largest front difference L/20-L/40 %.2f %%, L/40-L/80 %.2f %% (ratio %.2f, order %.2f)\n",
+              100 * d1, 100 * d2, d1 / d2, std::log(d1 / d2) / std::log(2.0));
+  EXPECT_LT(d2, d1);
 }
 #endif
 
