@@ -8,6 +8,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnstructuredGrid.h>
@@ -32,10 +33,19 @@ bool wants(const std::vector<std::string>& f, const char* name) {
   return std::find(f.begin(), f.end(), name) != f.end();
 }
 
-// Adds the time and writes binary zlib-compressed XML: VTK renders the file into memory and
+// Adds the time and writes binary zlib-compressed XML (level 1: half the time of VTK's default
+// level 5 for 1 % more bytes on a frame of the dam break, docs/design-measurements.md; any zlib
+// reader reads either): VTK renders the file into memory and
 // write_atomically() puts it on disk (temporary name, then rename), so a reader never sees half
 // a frame and a failed write reports the system's reason (ENOSPC, EFBIG) naming the file.
 void write_grid(const std::string& path, vtkUnstructuredGrid* grid, double time) {
+  // VTK's own threads (its SMP back end, TBB in Debian's build) would spin after each frame on
+  // the cores the solver's OpenMP threads use: a frame is written by this thread alone.
+  static const bool sequential = [] {
+    if (!vtkSMPTools::SetBackend("Sequential")) vtkSMPTools::Initialize(1);
+    return true;
+  }();
+  (void)sequential;
   vtkNew<vtkDoubleArray> t;
   t->SetName("TimeValue");
   t->SetNumberOfTuples(1);
@@ -47,6 +57,7 @@ void write_grid(const std::string& path, vtkUnstructuredGrid* grid, double time)
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();  // raw binary
   w->SetCompressorTypeToZLib();
+  w->SetCompressionLevel(1);
   if (w->Write() != 1)
     throw IoError("cannot write " + path + ": VTK: " + vtkErrorCode::GetStringFromErrorCode(w->GetErrorCode()));
   write_atomically(path, w->GetOutputString());

@@ -227,7 +227,7 @@ def tg_errors(t, x, y, u, v, m):
                 ke=float(np.sum(m * speed ** 2) / np.sum(m * speed_e ** 2) - 1.0))
 
 
-def front_rows(frames, tmin=0.5, tmax=2.7):
+def front_rows(frames, tmin=0.5, tmax=2.7, dx=DAM_DX):
     """frames: [(t, fluid x measured from the wall face)] -> [(T, Z, Z_ref, rel. error)] for T in
     [tmin, tmax], Z_ref the mean of the numerical references."""
     rows = []
@@ -235,7 +235,7 @@ def front_rows(frames, tmin=0.5, tmax=2.7):
         T = t * math.sqrt(2.0 * DAM_G / DAM_L)
         if T < tmin - 1e-9 or T > tmax + 1e-9:
             continue
-        Z = dam_break_reference.front(xs, DAM_DX) / DAM_L
+        Z = dam_break_reference.front(xs, dx) / DAM_L
         Zref = float(dam_break_reference.numerical(T))
         rows.append((T, Z, Zref, Z / Zref - 1.0))
     return rows
@@ -257,22 +257,38 @@ def taylor_green(args, out):
                      "--scheme edac)", particles=int(fl.get_number_of_particles()), fluid_particles=int(
                          fl.get_number_of_particles()), steps=count, end_time=t, threads=th,
                      error_measure="L1 speed error at t = %g" % tf, error=err["l1"], errors=err, **res))
-    # rheo: configs/bench/pysph_taylor_green.yaml at nx x nx.
+    rows.append(rheo_taylor_green(args, out, nx, "rheo"))
+    if args.matched:
+        rows += matched_error(rows[0], [rheo_taylor_green(args, out, n, "rheo, matched error") for n in (40, 30, 25, 20)
+                                        if n < nx])
+    return rows
+
+
+def rheo_taylor_green(args, out, nx, code):
+    """configs/bench/pysph_taylor_green.yaml at nx x nx (support 3 spacings, dt 0.4 dx / (c0 + U),
+    diffusion 0.3 h c0: the scene's rules at its own resolution)."""
+    tf, th = args.tg_tf, args.threads
     scene = os.path.join(ROOT, "configs", "bench", "pysph_taylor_green.yaml")
     sets = ["time.end_time=%r" % tf, "output.every_time=%r" % tf]
     if nx != 50:
         sets += ["bodies.0.lattice.spacing=%r" % (1.0 / nx), "kernel.support_radius=%r" % (3.0 / nx),
                  "time.dt=%r" % (0.4 / ((C0 + U) * nx)), "effects.continuity.diffusion=%r" % (9.0 / nx)]
-    rd = os.path.join(out, "rheo_taylor_green")
+    rd = os.path.join(out, "rheo_taylor_green" + ("" if code == "rheo" else "_%d" % nx))
     res = rheo_run(args.rheo, scene, rd, th, sets, args.wait_quiet, args.rheo_reps)
     t, x, d = rheo_frames(rd)[-1]
     m = np.ones(len(x))  # equal masses
     err = tg_errors(t, x[:, 0], x[:, 1], d["velocity"][:, 0], d["velocity"][:, 1], m)
-    rows.append(dict(code="rheo", scene="taylor_green", scheme="RK1, shifting, continuity + diffusion "
-                     "(configs/bench/pysph_taylor_green.yaml)", particles=len(x), fluid_particles=len(x),
-                     end_time=t, threads=th, error_measure="L1 speed error at t = %g" % tf, error=err["l1"],
-                     errors=err, **res))
-    return rows
+    return dict(code=code, scene="taylor_green", scheme="RK1, shifting, continuity + diffusion "
+                "(configs/bench/pysph_taylor_green.yaml%s)" % ("" if nx == 50 else " at %d x %d" % (nx, nx)),
+                particles=len(x), fluid_particles=len(x), end_time=t, threads=th,
+                error_measure="L1 speed error at t = %g" % tf, error=err["l1"], errors=err, **res)
+
+
+def matched_error(pysph_row, ladder):
+    """Of rheo's coarser runs (finest first), the coarsest whose error is at most PySPH's: what
+    PySPH's accuracy costs rheo. Empty when none is that accurate."""
+    ok = [r for r in ladder if r["error"] <= pysph_row["error"]]
+    return [ok[-1]] if ok else []
 
 
 def dam_break(args, out):
@@ -293,18 +309,44 @@ def dam_break(args, out):
                      fluid_particles=int(fl.get_number_of_particles()), steps=count, end_time=t_end, threads=th,
                      error_measure="worst front error vs the numerical references, T in [0.5, 2.7]",
                      error=max(abs(r[3]) for r in fr) if fr else float("nan"), front=fr, **res))
-    scene = os.path.join(ROOT, "configs", "bench", "pysph_dam_break.yaml")
-    rd = os.path.join(out, "rheo_dam_break")
-    res = rheo_run(args.rheo, scene, rd, th, ["time.end_time=%r" % tf], args.wait_quiet, args.rheo_reps)
-    frames = rheo_frames(rd)
-    fr = front_rows([(t, x[d["phase"] == 0, 0]) for t, x, d in frames])
-    t_end, x, d = frames[-1]
-    rows.append(dict(code="rheo", scene="dam_break", scheme="quintic, continuity + diffusion, Monaghan AV 0.1 "
-                     "(configs/bench/pysph_dam_break.yaml)", particles=len(x),
-                     fluid_particles=int(np.sum(d["phase"] == 0)), end_time=t_end, threads=th,
-                     error_measure="worst front error vs the numerical references, T in [0.5, 2.7]",
-                     error=max(abs(r[3]) for r in fr) if fr else float("nan"), front=fr, **res))
+    rows.append(rheo_dam_break(args, out, 1.0, "rheo"))
+    if args.matched:
+        rows += matched_error(rows[0], [rheo_dam_break(args, out, k, "rheo, matched error") for k in (1.25, 1.5, 1.75, 2.0)])
     return rows
+
+
+def dam_break_sets(k):
+    """--set overrides that coarsen configs/bench/pysph_dam_break.yaml k times: the column's and the
+    walls' spacings, the support (3 spacings), the mass (0.9 k^2) and the largest step (2e-4 k s);
+    four wall layers, the left and bottom faces at 0, the right face on the wall lattice nearest
+    3.99 m (the surge does not reach it before T = 2.7)."""
+    if k == 1.0:
+        return []
+    s, w = k / 33.0, DAM_DX * k
+    t = 4 * w
+    right = (round((3.99 + 0.5 * w) / w) - 0.5) * w
+    return ["time.dt=%r" % (2e-4 * k), "kernel.support_radius=%r" % (3 * s), "bodies.0.lattice.spacing=%r" % s,
+            "bodies.0.mass=%r" % (0.9 * k * k),
+            "bodies.1.shape={type: box, lo: [%r, %r], hi: [%r, 4.11], exclude: [{type: box, lo: [0, 0], hi: [%r, 4.2]}]}" % (
+                -t, -t, right + t, right),
+            "bodies.1.lattice={type: square, spacing: %r, offset: 0.5, origin: [%r, %r]}" % (w, -t, -t),
+            "domain.lo=[%r, %r]" % (-t - 1e-4, -t - 1e-4), "domain.hi=[%r, 12.0]" % (right + t + 1e-4)]
+
+
+def rheo_dam_break(args, out, k, code):
+    tf, th = args.dam_tf, args.threads
+    scene = os.path.join(ROOT, "configs", "bench", "pysph_dam_break.yaml")
+    rd = os.path.join(out, "rheo_dam_break" + ("" if k == 1.0 else "_%g" % k))
+    res = rheo_run(args.rheo, scene, rd, th, ["time.end_time=%r" % tf] + dam_break_sets(k), args.wait_quiet,
+                   args.rheo_reps)
+    frames = rheo_frames(rd)
+    fr = front_rows([(t, x[d["phase"] == 0, 0]) for t, x, d in frames], dx=DAM_DX * k)
+    t_end, x, d = frames[-1]
+    return dict(code=code, scene="dam_break", scheme="quintic, continuity + diffusion, Monaghan AV 0.1 "
+                "(configs/bench/pysph_dam_break.yaml%s)" % ("" if k == 1.0 else ", spacings %g times PySPH's" % k),
+                particles=len(x), fluid_particles=int(np.sum(d["phase"] == 0)), end_time=t_end, threads=th,
+                error_measure="worst front error vs the numerical references, T in [0.5, 2.7]",
+                error=max(abs(r[3]) for r in fr) if fr else float("nan"), front=fr, **res)
 
 
 def pysph_version():
@@ -321,13 +363,14 @@ def machine():
 def add_ratios(rows):
     for scene in sorted({r["scene"] for r in rows}):
         p = [r for r in rows if r["scene"] == scene and r["code"].startswith("PySPH")]
-        q = [r for r in rows if r["scene"] == scene and r["code"] == "rheo"]
-        if p and q:
-            ratio = p[0]["loop_wall_s"] / q[0]["loop_wall_s"]
-            q[0]["speedup_vs_pysph"] = ratio
-            q[0]["cpu_speedup_vs_pysph"] = p[0]["cpu_s"] / q[0]["cpu_s"]
-            q[0]["error_le_pysph"] = bool(q[0]["error"] <= p[0]["error"])
-            q[0]["meets_10x_at_equal_error"] = bool(ratio >= 10.0 and q[0]["error"] <= p[0]["error"])
+        for q in [r for r in rows if r["scene"] == scene and r["code"].startswith("rheo")]:
+            if not p:
+                continue
+            ratio = p[0]["loop_wall_s"] / q["loop_wall_s"]
+            q["speedup_vs_pysph"] = ratio
+            q["cpu_speedup_vs_pysph"] = p[0]["cpu_s"] / q["cpu_s"]
+            q["error_le_pysph"] = bool(q["error"] <= p[0]["error"])
+            q["meets_10x_at_equal_error"] = bool(ratio >= 10.0 and q["error"] <= p[0]["error"])
 
 
 COLS = ["code", "scene", "particles", "fluid_particles", "steps", "end_time", "threads", "loop_wall_s",
@@ -380,19 +423,19 @@ def notes(rows):
                       "%d frames with T in [0.5, 2.7]; %s." % (r["code"], r["scene"], worst[3], worst[0], worst[1],
                                                         worst[2], len(r["front"]), r["scheme"]))
         if r.get("loop_wall_runs") and len(r["loop_wall_runs"]) > 1:
-            md.append("- rheo %s: loop wall of its %d runs %s s, the median kept." % (
-                r["scene"], len(r["loop_wall_runs"]), ", ".join("%.2f" % x for x in r["loop_wall_runs"])))
+            md.append("- %s %s: loop wall of its %d runs %s s, the median kept." % (
+                r["code"], r["scene"], len(r["loop_wall_runs"]), ", ".join("%.2f" % x for x in r["loop_wall_runs"])))
         if r.get("stages"):
             tot = sum(s for _, s in r["stages"] if _ != "total (wall)")
             parts = ", ".join("%s %.0f%%" % (n, 100 * s / tot) for n, s in r["stages"]
                               if n != "total (wall)" and tot > 0 and s / tot >= 0.03)
-            md.append("- rheo %s, where its time goes (log.txt): %s." % (r["scene"], parts))
+            md.append("- %s %s, where its time goes (log.txt): %s." % (r["code"], r["scene"], parts))
     for r in rows:
         if "meets_10x_at_equal_error" in r:
             sp = r["speedup_vs_pysph"]
-            md.append("- %s: rheo %s than PySPH (loop wall; PySPH / rheo = %.3g, CPU time %.3g), error %s "
+            md.append("- %s, %s: %s than PySPH (loop wall; PySPH / rheo = %.3g, CPU time %.3g), error %s "
                       "PySPH's: 10x at equal or smaller error %s." % (
-                          r["scene"], ("%.2fx faster" % sp) if sp >= 1 else ("%.2fx slower" % (1 / sp)), sp,
+                          r["scene"], r["code"], ("%.2fx faster" % sp) if sp >= 1 else ("%.2fx slower" % (1 / sp)), sp,
                           r["cpu_speedup_vs_pysph"], "<=" if r["error_le_pysph"] else ">",
                           "met" if r["meets_10x_at_equal_error"] else "NOT met"))
     return md
@@ -411,6 +454,9 @@ def main():
     ap.add_argument("--dam-pfreq", type=int, default=100, help="PySPH's output interval in steps (dam break)")
     ap.add_argument("--only", choices=["taylor_green", "dam_break"], action="append")
     ap.add_argument("--quick", action="store_true", help="Taylor-Green 20 x 20 to t = 0.05, dam break to 0.02 s")
+    ap.add_argument("--no-matched", dest="matched", action="store_false",
+                    help="skip the matched-error rows (rheo at the coarsest of a few coarser resolutions whose error "
+                         "is at most PySPH's)")
     ap.add_argument("--wait-quiet", type=float, default=0.0, metavar="S",
                     help="before each timed run, wait up to S seconds for other processes to leave the cores")
     ap.add_argument("--json", metavar="FILE")
@@ -444,6 +490,7 @@ def main():
     if args.dam_tf is None:
         args.dam_tf = 0.02 if args.quick else 0.7
     if args.quick:
+        args.matched = False
         args.dam_pfreq = min(args.dam_pfreq, 20)
         args.rheo_reps = 1
     os.makedirs(args.out, exist_ok=True)
