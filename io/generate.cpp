@@ -162,8 +162,10 @@ Generated generate_particles(const Scene& sc) {
         if (!std::isfinite(v[a]))
           throw_not_finite(fmt::format("bodies[{}].velocity.expression[{}]", body, a),
                            b.velocity.expression[static_cast<std::size_t>(a)], v[a], x, sc.dim);
-      if (pressure_field && !std::isfinite(rho))
-        throw_not_finite(fmt::format("bodies[{}].pressure.expression", body), b.pressure_expression, rho, x, sc.dim);
+      if (!(rho > 0.0 && std::isfinite(rho)))
+        throw InputError(fmt::format("bodies[{}].pressure: gives density {} at the particle at ({}) (after the lattice "
+                                     "jitter): expected a pressure that leaves the density positive",
+                                     body, rho, fmt::join(x.data(), x.data() + sc.dim, ", ")));
       if (temperature_field && !std::isfinite(temp))
         throw_not_finite(fmt::format("bodies[{}].temperature.expression", body), b.temperature_expression, temp, x,
                          sc.dim);
