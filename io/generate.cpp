@@ -92,6 +92,31 @@ std::vector<Vec> body_points(const BodySpec& b, const Domain& domain, std::size_
   return kept;
 }
 
+namespace {
+
+// The initial velocity of the particle at x.
+Vec initial_velocity(const VelocitySpec& velocity, const std::vector<Expression>& expr, const Vec& x, const Scene& sc) {
+  Vec v = Vec::Zero();
+  switch (velocity.kind) {
+    case VelocitySpec::Kind::constant: v = velocity.value; break;
+    case VelocitySpec::Kind::taylor_green: {
+      // u = -U sin(ky) cos(kx), v = U sin(kx) cos(ky), k = 2 pi / L (MODEL.md section 12).
+      const Vec L = sc.domain.length();
+      const double kx = 2.0 * M_PI / L[0], ky = 2.0 * M_PI / L[1];
+      const double X = x[0] - sc.domain.lo[0], Y = x[1] - sc.domain.lo[1];
+      v[0] = -velocity.amplitude * std::sin(ky * Y) * std::cos(kx * X);
+      v[1] = velocity.amplitude * std::sin(kx * X) * std::cos(ky * Y);
+      break;
+    }
+    case VelocitySpec::Kind::expression:
+      for (int a = 0; a < sc.dim; ++a) v[a] = expr[static_cast<std::size_t>(a)](x[0], x[1], x[2]);
+      break;
+  }
+  return v;
+}
+
+}  // namespace
+
 Generated generate_particles(const Scene& sc) {
   Generated g;
   Particles& p = g.particles;
@@ -111,7 +136,6 @@ Generated generate_particles(const Scene& sc) {
     if (!b.pressure_expression.empty()) pressure_field = Expression::parse(b.pressure_expression);
     std::vector<Expression> expr;
     for (const auto& e : b.velocity.expression) expr.push_back(Expression::parse(e));
-    const Vec L = sc.domain.length();
     // Depth below the body's top, measured against the gravity of this body's material.
     const Vec g_body = body_acceleration(facts, b.material);
     const double g_norm = g_body.norm();
@@ -123,21 +147,7 @@ Generated generate_particles(const Scene& sc) {
     for (Vec x : pts) {
       if (b.lattice.jitter > 0.0)
         for (int a = 0; a < sc.dim; ++a) x[a] += jitter(rng);
-      Vec v = Vec::Zero();
-      switch (b.velocity.kind) {
-        case VelocitySpec::Kind::constant: v = b.velocity.value; break;
-        case VelocitySpec::Kind::taylor_green: {
-          // u = -U sin(ky) cos(kx), v = U sin(kx) cos(ky), k = 2 pi / L (MODEL.md section 12).
-          const double kx = 2.0 * M_PI / L[0], ky = 2.0 * M_PI / L[1];
-          const double X = x[0] - sc.domain.lo[0], Y = x[1] - sc.domain.lo[1];
-          v[0] = -b.velocity.amplitude * std::sin(ky * Y) * std::cos(kx * X);
-          v[1] = b.velocity.amplitude * std::sin(kx * X) * std::cos(ky * Y);
-          break;
-        }
-        case VelocitySpec::Kind::expression:
-          for (int a = 0; a < sc.dim; ++a) v[a] = expr[static_cast<std::size_t>(a)](x[0], x[1], x[2]);
-          break;
-      }
+      const Vec v = initial_velocity(b.velocity, expr, x, sc);
       double rho = mat.rho0;
       double m = mass;
       if (b.hydrostatic) {

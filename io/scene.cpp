@@ -1081,17 +1081,20 @@ class SceneReader {
       r.require(b.mass > 0.0, "mass", "expected > 0, got " + num(b.mass));
     }
     b.hydrostatic = r.boolean("hydrostatic", false);
-    read_scalar_field(r, "pressure", b.pressure, b.pressure_expression, fields);
-    if (b.pressure_expression.empty()) {
-      std::string why;
-      if (b.pressure != 0.0 && !sc.materials.empty())
-        (void)density_of_pressure(sc.materials[static_cast<std::size_t>(b.material)], b.pressure, why);
-      r.require(why.empty(), "pressure", why);
-    } else {
-      fields.back().pressure = true;
+    // Only where given: the resolved scene of a hydrostatic body must not gain a `pressure: 0`
+    // that would then conflict with it.
+    if (r.has("pressure")) {
+      read_scalar_field(r, "pressure", b.pressure, b.pressure_expression, fields);
+      if (b.pressure_expression.empty()) {
+        std::string why;
+        if (b.pressure != 0.0 && !sc.materials.empty())
+          (void)density_of_pressure(sc.materials[static_cast<std::size_t>(b.material)], b.pressure, why);
+        r.require(why.empty(), "pressure", why);
+      } else {
+        fields.back().pressure = true;
+      }
+      r.require(!b.hydrostatic, "pressure", "a body takes either 'pressure' or 'hydrostatic: true', not both");
     }
-    r.require(!(b.hydrostatic && r.has("pressure")), "pressure",
-              "a body takes either 'pressure' or 'hydrostatic: true', not both");
     if (!thermal) return;
     read_scalar_field(r, "temperature", b.temperature, b.temperature_expression, fields);
     b.hold_temperature = r.boolean("hold_temperature", false);
@@ -1175,6 +1178,10 @@ class SceneReader {
     sc.output.bonds_as_lines = r.boolean("bonds_as_lines", false);
     sc.output.pieces_per_rank = r.choice("vtu_pieces", {"one", "per_rank"}, "one") == "per_rank";
     sc.output.formats = r.strings("formats", {"vtu"});
+    {
+      const std::string c = r.choice("compression", {"zlib", "lz4", "none"}, "zlib");
+      sc.output.compression = c == "lz4" ? FrameCompression::lz4 : c == "none" ? FrameCompression::none : FrameCompression::zlib;
+    }
     for (const auto& f : sc.output.formats)
       r.require(f == "vtu" || f == "hdf5", "formats", "expected a list of vtu, hdf5, got '" + f + "'");
     r.require(!sc.output.formats.empty(), "formats", "expected at least one of vtu, hdf5");

@@ -55,14 +55,6 @@ struct FrontFigures {
   std::vector<double> Z, ref;            // the front and the references' mean at each sample
 };
 
-// The largest |Z_a / Z_b - 1| over the samples the two runs share (the same T grid), in the
-// references' units: how far one resolution's front lies from the other's.
-double largest_difference(const FrontFigures& a, const FrontFigures& b) {
-  double d = 0.0;
-  for (std::size_t k = 0; k < std::min(a.Z.size(), b.Z.size()); ++k) d = std::max(d, std::abs(a.Z[k] - b.Z[k]) / a.ref[k]);
-  return d;
-}
-
 // The scene at n particles across the column width L (spacing L / n; the tank's walls three
 // spacings thick), its front sampled every 0.05 in T from 0.5 to 2.7: the leading fluid particle
 // with another within 3 spacings behind it (isolated droplets skipped), plus half a spacing.
@@ -130,6 +122,14 @@ TEST(Validation, DamBreakFrontFollowsTheNumericalReferences) {
   }
 }
 #else
+// The largest |Z_a / Z_b - 1| over the samples the two runs share (the same T grid), in the
+// references' units: how far one resolution's front lies from the other's.
+double largest_difference(const FrontFigures& a, const FrontFigures& b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < std::min(a.Z.size(), b.Z.size()); ++k) d = std::max(d, std::abs(a.Z[k] - b.Z[k]) / a.ref[k]);
+  return d;
+}
+
 // The ladder L/20, L/40, L/80: each within 3 % of the references, and converging: the L/80 front
 // lies closer to the L/40 one than that to the L/20 one (the fronts' largest differences over
 // T in [0.5, 2.7]). Measured: worst 2.79 / 1.55 / 2.53 % (L/80 at T = 0.6, where it leads);
