@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <malloc.h>
+
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -168,6 +170,14 @@ static int report(int code, const std::string& message, bool everywhere) {
 static int run_main(int argc, char** argv);
 
 int main(int argc, char** argv) {
+  // Blocks up to 16 MB come from the heap and stay there when freed (glibc's defaults: mmap from
+  // 128 kB, returned at once): a frame's arrays, the list builds' buffers and the snapshots are
+  // allocated anew each time, and every page of a fresh mapping costs a fault. On the PySPH dam
+  // break at 1.5 times its spacing (2 threads) a frame took 2.0 ms, 0.9 ms with these, and the
+  // loop 0.83 s against 0.74 s (docs/design-measurements.md). Larger blocks are still mapped and
+  // returned, so a large run's peak memory is unchanged.
+  mallopt(M_MMAP_THRESHOLD, 16 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   rheo::Comm::init(argc, argv);
   // Only the root rank prints to the terminal (errors apart: report()).
   if (!rheo::Comm::world().root()) std::cout.setstate(std::ios::badbit);

@@ -526,7 +526,7 @@ class RunDriver {
     const Particles mine = gather_by_id(owned, Comm{});  // this rank's, in id order
     const std::string name = fmt::format("particles_{:06d}.p{}.vtu", k, comm_.rank());
     everywhere([&] {
-      if (mine.n_local > 0) write_vtu((out_ / "frames" / name).string(), mine, sc_.output.fields, t, &sc_.materials);
+      if (mine.n_local > 0) write_vtu((out_ / "frames" / name).string(), mine, sc_.output.fields, t, &sc_.materials, sc_.output.compression);
     });
     // The root lists the pieces of the ranks that hold particles, with the arrays they carry.
     const std::string listed = mine.n_local > 0 ? name + "\n" : "";
@@ -549,11 +549,11 @@ class RunDriver {
     if (vtu_) {
       const fs::path f = out_ / frame_file(k, "particles", per_rank ? "pvtu" : "vtu");
       if (per_rank) write_pvtu(f.string(), arrays, pieces);
-      else write_vtu(f.string(), p, sc_.output.fields, t, &sc_.materials);
+      else write_vtu(f.string(), p, sc_.output.fields, t, &sc_.materials, sc_.output.compression);
       unsynced_.push_back(f);
       if (sc_.output.bonds_as_lines) {
         const fs::path b = out_ / frame_file(k, "bonds", "vtu");
-        write_bonds_vtu(b.string(), p, t, period_);
+        write_bonds_vtu(b.string(), p, t, period_, sc_.output.compression);
         unsynced_.push_back(b);
       }
     }
@@ -693,7 +693,8 @@ class RunDriver {
     log(fmt::format("error: numerical failure at {}", ex.what()));
     const std::string file = "frames/last_good.vtu";
     const Particles all = gather_by_id(sim_.last_good(), comm_);
-    on_root([&] { write_vtu((out_ / file).string(), all, sc_.output.fields, sim_.last_good_time(), &sc_.materials); });
+    on_root([&] { write_vtu((out_ / file).string(), all, sc_.output.fields, sim_.last_good_time(), &sc_.materials,
+                                 sc_.output.compression); });
     RunState rs = sim_.run_state();
     rs.step = sim_.last_good_step();
     rs.time = sim_.last_good_time();
@@ -848,7 +849,7 @@ void describe_scene(const Scene& sc, std::ostream& out) {
   out << fmt::format("memory     {:.1f} MB ({:.0f} B per particle)\n", bytes / 1e6, bytes / n);
   // Bytes per frame: the first frame, written for real to a temporary file.
   const fs::path tmp = fs::temp_directory_path() / fmt::format("rheo-check-{}.vtu", ::getpid());
-  write_vtu(tmp.string(), sim->state().p, sc.output.fields, 0.0, &sc.materials);
+  write_vtu(tmp.string(), sim->state().p, sc.output.fields, 0.0, &sc.materials, sc.output.compression);
   const auto frame = static_cast<double>(fs::file_size(tmp));
   fs::remove(tmp);
   Particles owned = sim->state().p;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/vtk_output.hpp"
 #include "physics/material.hpp"
 #include "physics/registry.hpp"
 #include "solver/kernels.hpp"
@@ -71,6 +72,7 @@ struct OutputSpec {
   bool bonds_as_lines = false;  // also frames/bonds_NNNNNN.vtu and bonds.pvd
   bool pieces_per_rank = false;  // vtu frames as one piece per rank and a .pvtu (output.vtu_pieces)
   std::vector<std::string> formats{"vtu"};  // vtu: particles.pvd; hdf5: particles.xmf + .h5 frames
+  FrameCompression compression = FrameCompression::zlib;  // of vtu frames (output.compression)
   // Checkpoints (io/checkpoint.hpp), in OUTDIR/checkpoints.
   double checkpoint_every_time = -1.0;  // simulated time between checkpoints (< 0: none)
   double checkpoint_every_wall = 600.0; // wall-clock seconds between checkpoints (<= 0: none)

@@ -33,12 +33,12 @@ bool wants(const std::vector<std::string>& f, const char* name) {
   return std::find(f.begin(), f.end(), name) != f.end();
 }
 
-// Adds the time and writes binary zlib-compressed XML (level 1: half the time of VTK's default
-// level 5 for 1 % more bytes on a frame of the dam break, docs/design-measurements.md; any zlib
-// reader reads either): VTK renders the file into memory and
+// Adds the time and writes binary XML, compressed as chosen (zlib at level 1: half the time of
+// VTK's default level 5 for 1 % more bytes on a frame of the dam break; LZ4 in half the time of
+// level 1, 40 % larger, docs/design-measurements.md): VTK renders the file into memory and
 // write_atomically() puts it on disk (temporary name, then rename), so a reader never sees half
 // a frame and a failed write reports the system's reason (ENOSPC, EFBIG) naming the file.
-void write_grid(const std::string& path, vtkUnstructuredGrid* grid, double time) {
+void write_grid(const std::string& path, vtkUnstructuredGrid* grid, double time, FrameCompression compression) {
   // VTK's own threads (its SMP back end, TBB in Debian's build) would spin after each frame on
   // the cores the solver's OpenMP threads use: a frame is written by this thread alone.
   static const bool sequential = [] {
@@ -56,8 +56,14 @@ void write_grid(const std::string& path, vtkUnstructuredGrid* grid, double time)
   w->SetInputData(grid);
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();  // raw binary
-  w->SetCompressorTypeToZLib();
-  w->SetCompressionLevel(1);
+  switch (compression) {
+    case FrameCompression::zlib:
+      w->SetCompressorTypeToZLib();
+      w->SetCompressionLevel(1);
+      break;
+    case FrameCompression::lz4: w->SetCompressorTypeToLZ4(); break;
+    case FrameCompression::none: w->SetCompressorTypeToNone(); break;
+  }
   if (w->Write() != 1)
     throw IoError("cannot write " + path + ": VTK: " + vtkErrorCode::GetStringFromErrorCode(w->GetErrorCode()));
   write_atomically(path, w->GetOutputString());
@@ -157,7 +163,7 @@ std::vector<FrameArray> frame_arrays(const Particles& p, const std::vector<std::
 }
 
 void write_vtu(const std::string& path, const Particles& p, const std::vector<std::string>& fields,
-               double time, const std::vector<Material>* materials) {
+               double time, const std::vector<Material>* materials, FrameCompression compression) {
   const std::size_t n = p.n_local;
   vtkNew<vtkUnstructuredGrid> grid;
   vtkNew<vtkPoints> pts;
@@ -185,7 +191,7 @@ void write_vtu(const std::string& path, const Particles& p, const std::vector<st
         a->SetComponent(static_cast<vtkIdType>(i), c, f.values[i * static_cast<std::size_t>(f.components) + static_cast<std::size_t>(c)]);
     grid->GetPointData()->AddArray(a);
   }
-  write_grid(path, grid, time);
+  write_grid(path, grid, time, compression);
 }
 
 void write_pvtu(const std::string& path, const std::vector<FrameArray>& arrays, const std::vector<std::string>& pieces) {
@@ -206,7 +212,8 @@ void write_pvtu(const std::string& path, const std::vector<FrameArray>& arrays, 
   write_atomically(path, out.str());
 }
 
-void write_bonds_vtu(const std::string& path, const Particles& p, double time, const Vec& period) {
+void write_bonds_vtu(const std::string& path, const Particles& p, double time, const Vec& period,
+                     FrameCompression compression) {
   const std::size_t n = p.n_local;
   std::vector<std::int64_t> index;
   for (std::size_t i = 0; i < n; ++i) {
@@ -254,7 +261,7 @@ void write_bonds_vtu(const std::string& path, const Particles& p, double time, c
   grid->GetPointData()->AddArray(ids);
   grid->GetCellData()->AddArray(rest);
   grid->GetCellData()->AddArray(kind);
-  write_grid(path, grid, time);
+  write_grid(path, grid, time, compression);
 }
 
 void PvdIndex::add(double time, const std::string& relative_file) {

@@ -1,6 +1,7 @@
 #pragma once
-// ParaView output: one VTK XML unstructured-grid file per frame (binary, zlib-compressed,
-// written by the VTK library) and a .pvd index rewritten atomically after every frame.
+// ParaView output: one VTK XML unstructured-grid file per frame (binary, compressed with zlib,
+// LZ4 or not at all, written by the VTK library) and a .pvd index rewritten atomically after
+// every frame.
 #include <string>
 #include <vector>
 
@@ -8,6 +9,10 @@
 #include "solver/particles.hpp"
 
 namespace rheo {
+
+// How a frame's binary data is compressed (output.compression): zlib at level 1, VTK's LZ4
+// (a frame written in half the time, 40 % larger), or none. Every VTK reader reads all three.
+enum class FrameCompression { zlib, lz4, none };
 
 // One point array of a frame, in the order and with the names of known_output_fields():
 // values row-major (n x components); `integer` arrays hold exact integers.
@@ -29,7 +34,8 @@ std::vector<FrameArray> frame_arrays(const Particles& p, const std::vector<std::
 // Fields the run does not have are skipped. Throws std::runtime_error on I/O failure.
 // `materials` (optional) gives derived fields such as the liquid fraction.
 void write_vtu(const std::string& path, const Particles& p, const std::vector<std::string>& fields,
-               double time, const std::vector<Material>* materials = nullptr);
+               double time, const std::vector<Material>* materials = nullptr,
+               FrameCompression compression = FrameCompression::zlib);
 
 // The parallel index of a frame written as pieces (one .vtu per rank): `arrays` as in the
 // pieces (frame_arrays of any rank that holds particles), `pieces` their file names relative to
@@ -38,7 +44,8 @@ void write_pvtu(const std::string& path, const std::vector<FrameArray>& arrays, 
 
 // Bonds as VTK lines (each bond once, between the two particle positions; periodic bonds are
 // drawn to the partner's nearest image), with point array `id` and cell array `rest_length`.
-void write_bonds_vtu(const std::string& path, const Particles& p, double time, const Vec& period);
+void write_bonds_vtu(const std::string& path, const Particles& p, double time, const Vec& period,
+                     FrameCompression compression = FrameCompression::zlib);
 
 class PvdIndex {
  public:

@@ -317,7 +317,7 @@ def dam_break(args, out):
 
 def dam_break_sets(k):
     """--set overrides that coarsen configs/bench/pysph_dam_break.yaml k times: the column's and the
-    walls' spacings, the support (3 spacings), the mass (0.9 k^2) and the largest step (2e-4 k s);
+    walls' spacings, the support (3 spacings), the mass (0.9 k^2) and the largest step (1e-3 k s);
     four wall layers, the left and bottom faces at 0, the right face on the wall lattice nearest
     3.99 m (the surge does not reach it before T = 2.7)."""
     if k == 1.0:
@@ -325,7 +325,7 @@ def dam_break_sets(k):
     s, w = k / 33.0, DAM_DX * k
     t = 4 * w
     right = (round((3.99 + 0.5 * w) / w) - 0.5) * w
-    return ["time.dt=%r" % (2e-4 * k), "kernel.support_radius=%r" % (3 * s), "bodies.0.lattice.spacing=%r" % s,
+    return ["time.dt=%r" % (1e-3 * k), "kernel.support_radius=%r" % (3 * s), "bodies.0.lattice.spacing=%r" % s,
             "bodies.0.mass=%r" % (0.9 * k * k),
             "bodies.1.shape={type: box, lo: [%r, %r], hi: [%r, 4.11], exclude: [{type: box, lo: [0, 0], hi: [%r, 4.2]}]}" % (
                 -t, -t, right + t, right),

@@ -212,7 +212,32 @@ void migrate(Particles& p, const Decomposition& dec, const Comm& comm, std::vect
   }
 }
 
+namespace {
+
+// The owned particles sorted by id; carry (one entry per owned particle) follows them.
+Particles sorted_by_id(Particles out, std::vector<Vec>* carry) {
+  std::vector<std::size_t> order(out.n_local);
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out.id[a] < out.id[b]; });
+  out.reorder(order);
+  if (carry) {
+    const std::vector<Vec> was = *carry;
+    carry->resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) (*carry)[k] = was[order[k]];
+  }
+  return out;
+}
+
+}  // namespace
+
 Particles gather_by_id(const Particles& p, const Comm& comm, std::vector<Vec>* carry) {
+  // One rank: a copy, without the byte round trip (it held a frame of a small run up for longer
+  // than the VTK writer).
+  if (comm.size() == 1 && p.n_local > 0) {
+    Particles out;
+    out.assign_owned(p);
+    return sorted_by_id(std::move(out), carry);
+  }
   std::vector<std::size_t> owned(p.n_local);
   for (std::size_t i = 0; i < p.n_local; ++i) owned[i] = i;
   std::vector<char> bytes(sizeof(std::uint64_t));
@@ -246,15 +271,8 @@ Particles gather_by_id(const Particles& p, const Comm& comm, std::vector<Vec>* c
         extra.push_back(v);
       }
   }
-  std::vector<std::size_t> order(out.n_local);
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out.id[a] < out.id[b]; });
-  out.reorder(order);
-  if (carry) {
-    carry->resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) (*carry)[k] = extra[order[k]];
-  }
-  return out;
+  if (carry) *carry = std::move(extra);
+  return sorted_by_id(std::move(out), carry);
 }
 
 }  // namespace rheo

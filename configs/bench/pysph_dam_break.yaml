@@ -17,16 +17,21 @@
 # End time 0.7 s (T = t sqrt(2 g / L) = 3.05, the end of the Koshizuka & Oka data), not PySPH's
 # tf = 2.5 s: PySPH 1.0b1's run of that (2 OpenMP threads, once here) lost its step after the
 # surge hit the right wall (adaptive dt from 1.8e-4 s to 1e-5 s at t = 0.8-1.0 s) and died with
-# a segmentation fault at t = 1.01 s. This scene itself runs to 2.5 s (--set time.end_time=2.5;
-# 28387 steps).
+# a segmentation fault at t = 1.01 s. This scene runs to 2.5 s with `numerics: {lost: remove}`:
+# the jet that climbs the right wall overtops its 4.11 m at t = 1.15 s and 30 particles leave
+# the domain (without it, that ends the run as a numerical failure, at any step size).
 # Kernel: rheo's quintic spline with support 3 dx (PySPH: WendlandQuintic C2, support
-# 2h = 2.6 dx). Adaptive step, CFL 0.4 on hh = dx (PySPH: adaptive, CFL 0.3 on h = 1.3 dx,
-# 0.39 on dx). Measured earlier with the wall friction and against the experiment, to T = 2.5
-# (1 thread): CFL 0.2 5.05 % (7838 steps to 0.7 s), 0.3 5.02 % (5190), 0.4 5.02 % (3893), 0.5
-# 5.02 % (3500, the force bound active part of the time): the step does not matter. With the split
-# density update of MODEL.md section 10 (continuity.update: split) CFL 0.3 gives 25.6 %, and
-# before the leapfrog update the quintic was unstable from CFL 0.25 (kinetic energy against
-# PySPH's, t <= 0.15 s).
+# 2h = 2.6 dx). Adaptive step, CFL 1.0 on hh = dx: dt = dx / (c0 + v_max), 2.6 times PySPH's
+# (adaptive, CFL 0.3 on h = 1.3 dx, 0.39 dx / c0). Measured on this scene, to t = 0.7 s
+# (front error against the numerical references for T in [0.5, 2.7]; largest density error):
+# CFL 0.4 2.65 % (3924 steps; 4.0 %), 1.0 2.66 % (1570; 1.6 %), 1.4 2.67 %, 2.0 2.69 % (785;
+# 0.9 %), and from 2.5 the run is no longer stable (the force bound takes over, the front 4.9 %
+# off): the acoustic limit of this kernel with the kick-drift-kick update is about 2 dx / c0, and
+# 1.0 keeps half of it in hand. Spacings 1.5 times these: 3.11 % at 0.4, 3.14 % at 1.0, 3.18 % at
+# 2.0. To 2.5 s (lost particles removed) CFL 1.0 and 0.4 give the same kinetic energy within 2.4 %
+# at t = 0.3-2.45 s. (With the split density update of MODEL.md section 10, continuity.update:
+# split, CFL 0.3 gave 25.6 %, and before the leapfrog update the quintic was unstable from CFL
+# 0.25.) The largest step is set high so that the CFL bound decides.
 # Only PySPH's default dx = 0.03 is mirrored: the example computes its particle mass and h
 # from the module's dx, so its --dx option changes the lattice but not m and h.
 title: Dam break, PySPH dam_break_2d geometry (benchmark)
@@ -66,15 +71,24 @@ bodies:
     lattice: {type: square, spacing: 0.03, offset: 0.5, origin: [-0.12, -0.12]}
 effects:
   continuity: {}
-  pressure: {cfl: 0.4}
+  pressure: {cfl: 1.0}
   artificial_viscosity: {coefficient: 0.1, reconstruct: false}
   walls: {}
   gravity: {acceleration: [0, -9.81]}
 time:
-  dt: 2.0e-4                     # s, the largest step; the CFL bound decides
+  dt: 1.0e-3                     # s, the largest step; the CFL bound decides
   adaptive: true
   end_time: 0.7                # s
 output:
   every_time: 0.01
   thermo_every: 100
+  # 71 frames in 0.7 s of a small scene: LZ4 writes them in half zlib's time (a third of the
+  # loop went to frames at 1.5 times the spacing with zlib), for 40 % more bytes.
+  compression: lz4
   checkpoint: {at_end: false, every_wall: 0}
+numerics:
+  # The large step moves particles far between builds: with the default skin (0.15 of the
+  # support) the lists were rebuilt every 3.9 steps, with 0.3 every 7.3, the loop 7 % shorter at
+  # 1.5 times the spacing (2 threads). The skin changes which candidates are kept, not the
+  # pairs or their order: the frames are the same bytes.
+  neighbor_skin: 0.3

@@ -1,16 +1,19 @@
 // Output files: VTK XML frames readable by VTK's own reader, the .pvd index, thermo.csv,
 // the resolved scene; identical bytes for 1 and 2 threads.
 #include <gtest/gtest.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -114,6 +117,56 @@ TEST(Output, FilesIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(frames, 3);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// output.compression: the three encodings hold the same values (VTK's reader decodes each), the
+// files differ, and LZ4 and none are larger than zlib.
+TEST(Output, FrameCompressionsHoldTheSameValues) {
+  std::map<std::string, fs::path> file;
+  std::map<std::string, std::uintmax_t> bytes;
+  for (const std::string c : {"zlib", "lz4", "none"}) {
+    const Scene sc = load_scene(test::config("dam_break.yaml"), {"time.steps=20", "output.every_steps=20",
+                                                                 "output.compression=" + c});
+    const fs::path out = fresh_dir("compression_" + c);
+    RunOptions opt;
+    opt.outdir = out.string();
+    opt.quiet = true;
+    ASSERT_EQ(run_scene(sc, opt), kExitOk) << c;
+    file[c] = out / "frames" / "particles_000001.vtu";
+    bytes[c] = fs::file_size(file[c]);
+  }
+  auto read = [](const fs::path& f) {
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(f.string().c_str());
+    reader->Update();
+    vtkSmartPointer<vtkUnstructuredGrid> g = reader->GetOutput();
+    return g;
+  };
+  const vtkSmartPointer<vtkUnstructuredGrid> ref = read(file["zlib"]);
+  ASSERT_EQ(ref->GetNumberOfPoints(), 3035);
+  for (const std::string c : {"lz4", "none"}) {
+    const vtkSmartPointer<vtkUnstructuredGrid> g = read(file[c]);
+    ASSERT_EQ(g->GetNumberOfPoints(), ref->GetNumberOfPoints()) << c;
+    EXPECT_NE(slurp(file[c]), slurp(file["zlib"])) << c;
+    EXPECT_GT(bytes[c], bytes["zlib"]) << c;
+    for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) {
+      double a[3], b[3];
+      g->GetPoint(i, a);
+      ref->GetPoint(i, b);
+      ASSERT_EQ(a[0], b[0]) << c << " point " << i;
+      ASSERT_EQ(a[1], b[1]) << c << " point " << i;
+    }
+    for (const char* name : {"velocity", "density", "pressure", "phase", "id"}) {
+      vtkDataArray* x = g->GetPointData()->GetArray(name);
+      vtkDataArray* y = ref->GetPointData()->GetArray(name);
+      ASSERT_NE(x, nullptr) << c << " " << name;
+      ASSERT_NE(y, nullptr) << name;
+      ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues()) << c << " " << name;
+      for (vtkIdType k = 0; k < x->GetNumberOfValues(); ++k)
+        ASSERT_EQ(x->GetVariantValue(k).ToDouble(), y->GetVariantValue(k).ToDouble()) << c << " " << name << " " << k;
+    }
+  }
+  for (const auto& [c, f] : file) fs::remove_all(f.parent_path().parent_path());
 }
 
 // Issue 4, acceptance 5: a far too large dt stops the run with exit code 3 and a message naming
