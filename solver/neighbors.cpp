@@ -159,27 +159,14 @@ CellGrid make_grid(const Particles& p, double cell_size) {
   return g;
 }
 
-// Sorts the n candidates c[] by ascending key[c[k]] (by c[k] without keys). Keys are unique (id
-// and image), so where key << kIndexBits | j fits in 64 bits (`packed`), sorting those plain
-// integers sorts by key and carries j along, without a comparison through the key table.
-constexpr int kIndexBits = 27;
-void sort_candidates(std::uint32_t* c, std::size_t n, const std::uint64_t* key, bool packed,
-                     std::vector<std::uint64_t>& scratch) {
+// Sorts the n candidates c[] by ascending key[c[k]] (by c[k] without keys).
+void sort_candidates(std::uint32_t* c, std::size_t n, const std::uint64_t* key) {
   if (!key) {
     if (!std::is_sorted(c, c + n)) std::sort(c, c + n);
     return;
   }
   auto by_key = [key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; };
-  if (std::is_sorted(c, c + n, by_key)) return;
-  if (!packed) {
-    std::sort(c, c + n, by_key);
-    return;
-  }
-  scratch.resize(n);
-  for (std::size_t k = 0; k < n; ++k) scratch[k] = key[c[k]] << kIndexBits | c[k];
-  std::sort(scratch.begin(), scratch.end());
-  constexpr std::uint64_t mask = (std::uint64_t{1} << kIndexBits) - 1;
-  for (std::size_t k = 0; k < n; ++k) c[k] = static_cast<std::uint32_t>(scratch[k] & mask);
+  if (!std::is_sorted(c, c + n, by_key)) std::sort(c, c + n, by_key);
 }
 
 }  // namespace
@@ -264,8 +251,6 @@ void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std:
 
   const bool keyed = key_.size() == p.size();
   const std::uint64_t* key = key_.data();
-  bool packed = keyed && p.size() < (std::size_t{1} << kIndexBits);
-  for (std::size_t k = 0; packed && k < key_.size(); ++k) packed = key_[k] < (std::uint64_t{1} << (64 - kIndexBits));
   cand_offset_.assign(n + 1, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -278,7 +263,6 @@ void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std:
 #pragma omp parallel
   {
     std::vector<std::uint32_t> buf;
-    std::vector<std::uint64_t> kj;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       // Without a branch on the distance (taken about every other time): every particle is
@@ -289,7 +273,7 @@ void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std:
         buf[c] = j;
         c += inside;
       });
-      sort_candidates(buf.data(), c, keyed ? key : nullptr, packed, kj);
+      sort_candidates(buf.data(), c, keyed ? key : nullptr);  // ascending key (or j without keys)
       std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(c),
                 cand_j_.begin() + static_cast<std::ptrdiff_t>(cand_offset_[i]));
     }
