@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
   // allocated anew each time, and every page of a fresh mapping costs a fault. On the PySPH dam
   // break at 1.5 times its spacing (2 threads) a frame took 2.0 ms, 0.9 ms with these, and the
   // loop 0.83 s against 0.74 s (docs/design-measurements.md). Larger blocks are still mapped and
-  // returned, so a large run's peak memory is unchanged.
+  // returned (configs/dam_break_3d.yaml, 200 steps: peak resident memory 54 MB, 59 MB before).
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   rheo::Comm::init(argc, argv);

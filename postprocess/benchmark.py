@@ -229,6 +229,9 @@ def section_reference(args, result):
                 flush=True)
         rows.append(row)
     result["reference"] = rows
+    if args.baseline:
+        result["reference_baseline"] = subprocess.run([args.baseline, "--version"], stdout=subprocess.PIPE,
+                                                      stderr=subprocess.STDOUT, text=True).stdout.strip()
 
 
 def scale_ladder(args):
@@ -439,7 +442,8 @@ def report(result, path, merge=False):
                 ", ".join("%.3f" % x for x in r["runs"]), r["median"], r["reference"], r["ratio"]))
         md.append("")
         if "vs_baseline" in result["reference"][0]:
-            md.append("Against the baseline binary (`--baseline`), run right after each run above:\n")
+            md.append("Against the baseline binary (`--baseline`: %s), run right after each run above:\n"
+                      % result.get("reference_baseline", "version not recorded"))
             md.append("| scene | baseline M particle-steps/s (runs) | baseline median | new / baseline |")
             md.append("|---|---|---|---|")
             for r in result["reference"]:
