@@ -221,7 +221,7 @@ Particles sorted_by_id(Particles out, std::vector<Vec>* carry) {
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out.id[a] < out.id[b]; });
   out.reorder(order);
   if (carry) {
-    const std::vector<Vec> was = *carry;
+    const std::vector<Vec> was = std::move(*carry);
     carry->resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) (*carry)[k] = was[order[k]];
   }

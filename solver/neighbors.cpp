@@ -159,16 +159,6 @@ CellGrid make_grid(const Particles& p, double cell_size) {
   return g;
 }
 
-// Sorts the n candidates c[] by ascending key[c[k]] (by c[k] without keys).
-void sort_candidates(std::uint32_t* c, std::size_t n, const std::uint64_t* key) {
-  if (!key) {
-    if (!std::is_sorted(c, c + n)) std::sort(c, c + n);
-    return;
-  }
-  auto by_key = [key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; };
-  if (!std::is_sorted(c, c + n, by_key)) std::sort(c, c + n, by_key);
-}
-
 }  // namespace
 
 std::vector<std::size_t> NeighborList::cell_order(const Particles& p, double cell_size) {
@@ -251,6 +241,7 @@ void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std:
 
   const bool keyed = key_.size() == p.size();
   const std::uint64_t* key = key_.data();
+  auto by_key = [key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; };
   cand_offset_.assign(n + 1, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -273,7 +264,13 @@ void NeighborList::fill_candidates(const Particles& p, const Grid& g, const std:
         buf[c] = j;
         c += inside;
       });
-      sort_candidates(buf.data(), c, keyed ? key : nullptr);  // ascending key (or j without keys)
+      // Ascending key (or j without keys).
+      const auto last = buf.begin() + static_cast<std::ptrdiff_t>(c);
+      if (keyed) {
+        if (!std::is_sorted(buf.begin(), last, by_key)) std::sort(buf.begin(), last, by_key);
+      } else if (!std::is_sorted(buf.begin(), last)) {
+        std::sort(buf.begin(), last);
+      }
       std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(c),
                 cand_j_.begin() + static_cast<std::ptrdiff_t>(cand_offset_[i]));
     }
